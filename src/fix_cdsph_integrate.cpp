@@ -1,0 +1,240 @@
+/* ----------------------------------------------------------------------
+   CDSPH for LAMMPS: fix cdsph/integrate
+
+   Velocity Verlet for SPH particles, by phase (per-atom i_phase):
+     water     x, v, rho        (x moved with the XSPH velocity when pair sph/fluid-lj has xsph > 0)
+     rock (IP) x, v, rho
+     DP        x, v             (density frozen, paper Eq. 15)
+     boundary  nothing          (x fixed, v = 0; the pair styles set their wall state)
+   Like fix sph, vest = v + dt f/m is the velocity estimate used by the pair styles at the next
+   force call. After each step the fix checks that positions, velocities and densities are
+   finite and that no particle moves faster than its sound speed, and stops the run if not.
+------------------------------------------------------------------------- */
+
+#include "fix_cdsph_integrate.h"
+
+#include "atom.h"
+#include "cdsph_kernel.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "pair.h"
+#include "pair_sph_fluid_lj.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace CDSPH;
+
+/* ---------------------------------------------------------------------- */
+
+FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), phase_index(-1), vmax_mode(1), vmax_user(0.0), c0(nullptr),
+    check_every(1), fluid(nullptr)
+{
+  if (!atom->rho_flag || !atom->vest_flag)
+    error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
+  time_integrate = 1;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "vmax") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/integrate vmax", error);
+      if (strcmp(arg[iarg + 1], "sound") == 0)
+        vmax_mode = 1;
+      else if (strcmp(arg[iarg + 1], "off") == 0)
+        vmax_mode = 0;
+      else {
+        vmax_mode = 2;
+        vmax_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (vmax_user <= 0.0)
+          error->all(FLERR,
+                     "Fix cdsph/integrate vmax: expected 'sound', 'off' or a speed > 0 (m/s), got {}",
+                     arg[iarg + 1]);
+      }
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "check") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/integrate check", error);
+      check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (check_every < 0)
+        error->all(FLERR, "Fix cdsph/integrate check: expected a step interval >= 0, got {}",
+                   check_every);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Fix cdsph/integrate: unknown keyword '{}', expected vmax or check",
+                 arg[iarg]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCDSPHIntegrate::setmask()
+{
+  int mask = 0;
+  mask |= INITIAL_INTEGRATE;
+  mask |= FINAL_INTEGRATE;
+  mask |= PRE_FORCE;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::init()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+  phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/integrate", 0);
+  if (domain->deform_vremap)
+    error->all(FLERR, "Fix cdsph/integrate does not support fix deform with remap v");
+
+  fluid = dynamic_cast<PairSPHFluidLJ *>(force->pair_match("sph/fluid-lj", 0, 0));
+
+  c0 = nullptr;
+  if (vmax_mode == 1 && force->pair) {
+    int dim = 0;
+    c0 = (double *) force->pair->extract("c0", dim);
+    if (dim != 1) c0 = nullptr;
+    if (!c0 && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix cdsph/integrate: the pair style gives no per-type sound speed c0, so the "
+                     "speed check is off (use 'vmax V' to set one)");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::setup_pre_force(int /*vflag*/)
+{
+  double **v = atom->v;
+  double **vest = atom->vest;
+  const int *mask = atom->mask;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (phase[i] == BOUNDARY) v[i][0] = v[i][1] = v[i][2] = 0.0;
+    vest[i][0] = v[i][0];
+    vest[i][1] = v[i][1];
+    vest[i][2] = v[i][2];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+  double **xs = fluid ? fluid->xsph_correction() : nullptr;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int p = phase[i];
+    if (p == BOUNDARY) {
+      v[i][0] = v[i][1] = v[i][2] = 0.0;
+      vest[i][0] = vest[i][1] = vest[i][2] = 0.0;
+      continue;
+    }
+    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    if (p != DP) rho[i] += dtf * drho[i];
+    for (int k = 0; k < 3; k++) {
+      vest[i][k] = v[i][k] + 2.0 * dtfm * f[i][k];
+      v[i][k] += dtfm * f[i][k];
+    }
+    if (xs && p == WATER) {
+      for (int k = 0; k < 3; k++) x[i][k] += dtv * (v[i][k] + xs[i][k]);
+    } else {
+      for (int k = 0; k < 3; k++) x[i][k] += dtv * v[i][k];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::final_integrate()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double *rho = atom->rho;
+  const double *drho = atom->drho;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int p = phase[i];
+    if (p == BOUNDARY) continue;
+    const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    v[i][2] += dtfm * f[i][2];
+    if (p != DP) rho[i] += dtf * drho[i];
+  }
+
+  if (check_every && update->ntimestep % check_every == 0) check_state();
+}
+
+/* ----------------------------------------------------------------------
+   stop a diverging run, saying which particle, where and when
+------------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::check_state()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const bool finite = std::isfinite(x[i][0]) && std::isfinite(x[i][1]) && std::isfinite(x[i][2]) &&
+        std::isfinite(vsq) && std::isfinite(rho[i]) && rho[i] > 0.0;
+    if (!finite)
+      error->one(FLERR,
+                 "Fix cdsph/integrate: the run is diverging at step {}: atom {} (type {}, {}) at "
+                 "({:.6g}, {:.6g}, {:.6g}) has non-finite or non-positive state (rho {:.6g}, "
+                 "|v| {:.6g}); reduce the timestep",
+                 update->ntimestep, tag[i], type[i], phase_name(phase[i]), x[i][0], x[i][1],
+                 x[i][2], rho[i], sqrt(vsq));
+    if (vmax_mode == 0 || phase[i] == BOUNDARY) continue;
+    const double vmax = (vmax_mode == 2) ? vmax_user : (c0 ? c0[type[i]] : -1.0);
+    if (vmax > 0.0 && vsq > vmax * vmax)
+      error->one(FLERR,
+                 "Fix cdsph/integrate: the run is diverging at step {}: atom {} (type {}, {}) at "
+                 "({:.6g}, {:.6g}, {:.6g}) moves at {:.6g} m/s, above the sound speed {:.6g} m/s; "
+                 "reduce the timestep or raise c0",
+                 update->ntimestep, tag[i], type[i], phase_name(phase[i]), x[i][0], x[i][1],
+                 x[i][2], sqrt(vsq), vmax);
+  }
+}

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CDSPH for LAMMPS: phase-aware velocity-Verlet integrator for SPH particles
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(cdsph/integrate,FixCDSPHIntegrate);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CDSPH_INTEGRATE_H
+#define LMP_FIX_CDSPH_INTEGRATE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixCDSPHIntegrate : public Fix {
+ public:
+  FixCDSPHIntegrate(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override {}
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+
+ protected:
+  double dtv, dtf;
+  int phase_index;
+  int vmax_mode;       // 0 = off, 1 = per-type c0 of the pair style, 2 = user value
+  double vmax_user;
+  double *c0;          // per-type sound speed from the pair style (vmax_mode 1)
+  int check_every;
+  class PairSPHFluidLJ *fluid;    // source of the XSPH correction, if any
+
+  void check_state();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

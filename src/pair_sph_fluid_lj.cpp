@@ -1,0 +1,860 @@
+/* ----------------------------------------------------------------------
+   CDSPH for LAMMPS: pair style sph/fluid-lj, weakly compressible SPH water.
+
+   Water-water and water-wall terms of the paper's Eqs. 2-3:
+     continuity   drho_a/dt = sum_b m_b v_ab . grad_a W_ab + delta h c0 D_a
+     delta-SPH    D_a = sum_b 2 (rho_b - rho_a - rho^H_ba) (x_ba . grad_a W_ab) / r^2 m_b / rho_b
+                  (Molteni & Colagrossi 2009; the hydrostatic part rho^H_ba, from the Tait EOS
+                   and the gravity of fix gravity, is taken out as in Fourtakas et al. 2019)
+     momentum     dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab) grad_a W_ab
+                            + sum_b m_b (mu_a + mu_b) / (rho_a rho_b) (x_ab . grad_a W_ab)
+                              / (r^2 + 0.01 h^2) v_ab                          (Morris et al. 1997)
+     EOS          P = c0^2 rho0 / 7 ((rho/rho0)^7 - 1)                         (Tait, gamma 7)
+     Pi_ab        (-alpha cbar mu_ab + beta mu_ab^2) / rhobar, mu_ab = h v_ab.x_ab / (r^2 + 0.01 h^2)
+                  when v_ab.x_ab < 0                                          (Monaghan 1992)
+     XSPH         dx_a/dt = v_a + eps sum_b m_b / rhobar_ab (v_b - v_a) W_ab  (Monaghan 1989)
+                  (1/rhobar is the mean of 1/rho_a and 1/rho_b in both)
+   Walls (phase BOUNDARY) follow Adami, Hu & Adams (2012): each step a wall particle w takes
+     P_w = max(0, [sum_f P_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf),
+   rho_w from the inverse Tait EOS, a fixed volume V0 = m/rho0 (so its mass in the sums is
+   rho_w V0), and for the laminar viscosity the no-slip velocity -sum_f v_f W_wf / sum_f W_wf.
+   Walls do not move. Pairs with rock (IP) or discontinuous (DP) particles are left to the
+   coupling terms.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_fluid_lj.h"
+
+#include "atom.h"
+#include "cdsph_kernel.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace CDSPH;
+
+static constexpr double UNSET = -1.0;
+enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE };
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
+{
+  if (!atom->rho_flag || !atom->vest_flag)
+    error->all(FLERR, "Pair style sph/fluid-lj requires atom_style sph (per-atom rho, drho, vest)");
+
+  restartinfo = 1;
+  single_enable = 0;
+  kernel = CUBIC;
+  delta = 0.1;
+  hydro_flag = 1;
+  gptr = nullptr;
+  xsph_eps = 0.0;
+  noslip = 1;
+  rho0 = c0 = B = mu = nullptr;
+  typeset = nullptr;
+  h = alpha = beta = cut = nullptr;
+  ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = nullptr;
+  phase_index = -1;
+  nmax = 0;
+  pres = prho2 = rhoe = irho = hyd = meff = nullptr;
+  xsph = wsum = wvel = nullptr;
+  commflag = COMM_XSPH;
+  wall_list_build = -1;
+  comm_forward = 5;
+  comm_reverse = 6;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHFluidLJ::~PairSPHFluidLJ()
+{
+  memory->destroy(pres);
+  memory->destroy(prho2);
+  memory->destroy(rhoe);
+  memory->destroy(irho);
+  memory->destroy(hyd);
+  memory->destroy(meff);
+  memory->destroy(xsph);
+  memory->destroy(wsum);
+  memory->destroy(wvel);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(rho0);
+    memory->destroy(c0);
+    memory->destroy(B);
+    memory->destroy(mu);
+    memory->destroy(typeset);
+    memory->destroy(h);
+    memory->destroy(alpha);
+    memory->destroy(beta);
+    memory->destroy(cut);
+    memory->destroy(ihsq);
+    memory->destroy(wfac);
+    memory->destroy(gfac);
+    memory->destroy(eta2);
+    memory->destroy(avc);
+    memory->destroy(avb);
+    memory->destroy(musum);
+    memory->destroy(dfac);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::grow(int n)
+{
+  nmax = n;
+  memory->destroy(pres);
+  memory->destroy(prho2);
+  memory->destroy(rhoe);
+  memory->destroy(irho);
+  memory->destroy(hyd);
+  memory->destroy(meff);
+  memory->destroy(xsph);
+  memory->destroy(wsum);
+  memory->destroy(wvel);
+  memory->create(pres, nmax, "sph/fluid-lj:pres");
+  memory->create(prho2, nmax, "sph/fluid-lj:prho2");
+  memory->create(rhoe, nmax, "sph/fluid-lj:rhoe");
+  memory->create(irho, nmax, "sph/fluid-lj:irho");
+  memory->create(hyd, nmax, "sph/fluid-lj:hyd");
+  memory->create(meff, nmax, "sph/fluid-lj:meff");
+  memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");
+  memory->create(wsum, nmax, 6, "sph/fluid-lj:wsum");
+  memory->create(wvel, nmax, 3, "sph/fluid-lj:wvel");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  if (nall > nmax) grow(atom->nmax);
+
+  // pressure once per particle (local and ghost: ghost rho arrives with atom_style sph comm)
+  const double *rho = atom->rho;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  int nwall = 0;
+  for (int i = 0; i < nall; i++) {
+    const int t = type[i];
+    meff[i] = rmass ? rmass[i] : mass[t];
+    if (phase[i] == BOUNDARY) {
+      nwall++;
+      continue;
+    }
+    rhoe[i] = rho[i];
+    irho[i] = 1.0 / rho[i];
+    pres[i] = tait_pressure(rho[i], rho0[t], B[t]);
+    prho2[i] = pres[i] * irho[i] * irho[i];
+    hyd[i] = rho[i] / (7.0 * (B[t] + pres[i]));
+  }
+
+  // wall pressure, density and no-slip velocity extrapolated from the fluid (Adami et al. 2012)
+  int anywall;
+  MPI_Allreduce(&nwall, &anywall, 1, MPI_INT, MPI_MAX, world);
+  if (anywall) {
+    const double gzero[3] = {0.0, 0.0, 0.0};
+    const double *g = gptr ? gptr : gzero;
+    if (kernel == WENDLAND)
+      wall_state<WENDLAND>(g);
+    else
+      wall_state<CUBIC>(g);
+  }
+
+  const int xs = xsph_eps > 0.0;
+  if (xs)
+    for (int i = 0; i < nall; i++) xsph[i][0] = xsph[i][1] = xsph[i][2] = 0.0;
+
+  const int dl = delta > 0.0;
+  const int hy = hydro_flag && gptr;
+  const int d3 = domain->dimension == 3;
+  // template arguments: kernel, delta-SPH (0 off, 1 on, 2 with hydrostatic part removed), XSPH,
+  // dimension
+#define CDSPH_EVAL_D(K, D)                                                      \
+  if (d3)                                                                        \
+    xs ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>();                                \
+  else                                                                           \
+    xs ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
+#define CDSPH_EVAL_K(K)                                                         \
+  if (!dl) {                                                                     \
+    CDSPH_EVAL_D(K, 0)                                                           \
+  } else if (!hy) {                                                              \
+    CDSPH_EVAL_D(K, 1)                                                           \
+  } else {                                                                       \
+    CDSPH_EVAL_D(K, 2)                                                           \
+  }
+  if (kernel == WENDLAND) {
+    CDSPH_EVAL_K(WENDLAND)
+  } else {
+    CDSPH_EVAL_K(CUBIC)
+  }
+#undef CDSPH_EVAL_K
+#undef CDSPH_EVAL_D
+
+  if (xs && force->newton_pair) {
+    commflag = COMM_XSPH;
+    comm->reverse_comm(this, 3);
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   Shepard sums over fluid neighbours of each wall particle, then wall state
+------------------------------------------------------------------------- */
+
+template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
+{
+  double **x = atom->x;
+  double **v = atom->vest;
+  double *rho = atom->rho;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) wsum[i][k] = 0.0;
+
+  // wall-fluid pairs of the neighbour list, collected once per list build; phases that change
+  // between builds (EPS, fracture) do so only for rock and DP particles, or force a rebuild
+  if (wall_list_build != neighbor->ncalls) {
+    wall_list_build = neighbor->ncalls;
+    wpairs.clear();
+    const int inum = list->inum;
+    const int *ilist = list->ilist;
+    const int *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const int pi = phase[i];
+      if (pi != WATER && pi != BOUNDARY) continue;
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const int pj = phase[j];
+        if (pi == BOUNDARY && pj == WATER) {
+          wpairs.push_back(i);
+          wpairs.push_back(j);
+        } else if (pi == WATER && pj == BOUNDARY && (newton_pair || j < nlocal)) {
+          wpairs.push_back(j);
+          wpairs.push_back(i);
+        }
+      }
+    }
+  }
+
+  const int npair = (int) wpairs.size() / 2;
+  const int *wp = wpairs.data();
+  for (int n = 0; n < npair; n++) {
+    const int w = wp[2 * n];
+    const int f = wp[2 * n + 1];
+    const double dx = x[w][0] - x[f][0];
+    const double dy = x[w][1] - x[f][1];
+    const double dz = x[w][2] - x[f][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const int wt = type[w], ft = type[f];
+    if (rsq >= cutsq[wt][ft]) continue;
+    double ww, dw;
+    shape_q<KERNEL>(sqrt(rsq * ihsq[wt][ft]), ww, dw);
+    double *s = wsum[w];
+    s[0] += ww;
+    s[1] += pres[f] * ww;
+    s[2] += rho[f] * (g[0] * dx + g[1] * dy + g[2] * dz) * ww;
+    s[3] += v[f][0] * ww;
+    s[4] += v[f][1] * ww;
+    s[5] += v[f][2] * ww;
+  }
+
+  if (newton_pair) {
+    commflag = COMM_WALLSUM;
+    comm->reverse_comm(this, 6);
+  }
+
+  // wall state of local walls; the kernel normalisation cancels in the Shepard ratios
+  for (int i = 0; i < nlocal; i++) {
+    if (phase[i] != BOUNDARY) continue;
+    const int t = type[i];
+    const double *s = wsum[i];
+    double p = 0.0;
+    if (s[0] > 0.0) {
+      p = (s[1] + s[2]) / s[0];
+      wvel[i][0] = noslip ? -s[3] / s[0] : 0.0;
+      wvel[i][1] = noslip ? -s[4] / s[0] : 0.0;
+      wvel[i][2] = noslip ? -s[5] / s[0] : 0.0;
+    } else
+      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
+    if (p < 0.0) p = 0.0;    // walls push, never pull
+    pres[i] = p;
+    rhoe[i] = (p > 0.0) ? rho0[t] * pow(1.0 + p / B[t], 1.0 / 7.0) : rho0[t];
+    rho[i] = rhoe[i];    // for output; walls are not integrated
+  }
+  commflag = COMM_WALLSTATE;
+  comm->forward_comm(this, 5);
+
+  for (int i = 0; i < nall; i++) {
+    if (phase[i] != BOUNDARY) continue;
+    const int t = type[i];
+    irho[i] = 1.0 / rhoe[i];
+    prho2[i] = pres[i] * irho[i] * irho[i];
+    hyd[i] = 0.0;
+    meff[i] *= rhoe[i] / rho0[t];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
+{
+  const dbl3 *_noalias const x = (dbl3 *) atom->x[0];
+  const dbl3 *_noalias const v = (dbl3 *) atom->vest[0];
+  dbl3 *_noalias const f = (dbl3 *) atom->f[0];
+  double *drho = atom->drho;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double gx = (DELTA == 2) ? gptr[0] : 0.0;
+  const double gy = (DELTA == 2) ? gptr[1] : 0.0;
+  const double gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
+
+  const double *const meff = this->meff;
+  const double *const rhoe = this->rhoe;
+  const double *const irho = this->irho;
+  const double *const prho2 = this->prho2;
+  const double *const hyd = this->hyd;
+  double **const wvel = this->wvel;
+  double **const xsph = this->xsph;
+  const double xsph_eps = this->xsph_eps;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int pi = phase[i];
+    if (pi != WATER && pi != BOUNDARY) continue;
+    const int itype = type[i];
+    const double xi = x[i].x, yi = x[i].y, zi = (DIM == 3) ? x[i].z : 0.0;
+    const double vxi = v[i].x, vyi = v[i].y, vzi = (DIM == 3) ? v[i].z : 0.0;
+    const double mi = meff[i];
+    const double rhoi = rhoe[i];
+    const double irhoi = irho[i];
+    const double pri = prho2[i];
+    const double *vli = (pi == BOUNDARY) ? wvel[i] : &v[i].x;    // laminar-term velocity (walls)
+    const double dpi = -rho0[itype] * hyd[i];                  // d rho_i / d (g . x_ab)
+    const double *cutsqi = cutsq[itype];
+    const double *ihsqi = ihsq[itype];
+    const double *gfaci = gfac[itype];
+    const double *eta2i = eta2[itype];
+    const double *avci = avc[itype];
+    const double *avbi = avb[itype];
+    const double *musumi = musum[itype];
+    const double *dfaci = dfac[itype];
+    const double *wfaci = wfac[itype];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
+    double xsx = 0.0, xsy = 0.0, xsz = 0.0;
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int pj = phase[j];
+      if (pj != WATER && pj != BOUNDARY) continue;
+      if (pi == BOUNDARY && pj == BOUNDARY) continue;
+      const int jtype = type[j];
+      const double dx = xi - x[j].x;
+      const double dy = yi - x[j].y;
+      const double dz = (DIM == 3) ? zi - x[j].z : 0.0;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsqi[jtype]) continue;
+
+      double w, dwq;
+      shape_in<KERNEL>(sqrt(rsq * ihsqi[jtype]), w, dwq);
+      // grad_a W_ab = x_ab * F, F = (dW/dr)/r < 0
+      const double F = gfaci[jtype] * dwq;
+
+      const double mj = meff[j];
+      const double irhoj = irho[j];
+      const double dvx = vxi - v[j].x;
+      const double dvy = vyi - v[j].y;
+      const double dvz = (DIM == 3) ? vzi - v[j].z : 0.0;
+      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
+      const double ir2 = 1.0 / (rsq + eta2i[jtype]);
+
+      // pressure and Monaghan artificial viscosity (central)
+      double pterm = pri + prho2[j];
+      if (vdotr < 0.0) {
+        const double muab = vdotr * ir2;    // times h, folded into avc and avb
+        // 1/rhobar taken as the mean of 1/rho_a and 1/rho_b (differs by (drho/rho)^2 ~ 1e-5)
+        pterm += (-avci[jtype] + avbi[jtype] * muab) * muab * 0.25 * (irhoi + irhoj);
+      }
+      const double fc = -pterm * F;    // times m_i m_j x_ab
+      // Morris laminar viscosity (along v_ab; walls use their no-slip velocity)
+      const double fl = musumi[jtype] * irhoi * irhoj * F * rsq * ir2;
+      double lvx = dvx, lvy = dvy, lvz = dvz;
+      if (pi == BOUNDARY || pj == BOUNDARY) {
+        const double *vlj = (pj == BOUNDARY) ? wvel[j] : &v[j].x;
+        lvx = vli[0] - vlj[0];
+        lvy = vli[1] - vlj[1];
+        lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
+      }
+      const double fx = fc * dx + fl * lvx;
+      const double fy = fc * dy + fl * lvy;
+      const double fz = fc * dz + fl * lvz;
+      const double mimj = mi * mj;
+      fxi += mj * fx;
+      fyi += mj * fy;
+      fzi += mj * fz;
+
+      // continuity
+      const double vgw = vdotr * F;
+      double drho_i = mj * vgw;
+      double drho_j = mi * vgw;
+
+      // delta-SPH density diffusion between water particles
+      if (DELTA && pi == WATER && pj == WATER) {
+        double drh = rhoe[j] - rhoi;    // rho_b - rho_a
+        // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba: to first order in
+        // dP/(B + P_a) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference)
+        if (DELTA == 2) drh -= dpi * (gx * dx + gy * dy + gz * dz);
+        const double dcoef = -dfaci[jtype] * drh * F;
+        drho_i += dcoef * mj * irhoj;
+        drho_j -= dcoef * mi * irhoi;
+      }
+      drhoi += drho_i;
+
+      if (XSPH && pi == WATER && pj == WATER) {
+        const double wij = 0.5 * wfaci[jtype] * w * xsph_eps * (irhoi + irhoj);
+        xsx -= mj * wij * dvx;
+        xsy -= mj * wij * dvy;
+        xsz -= mj * wij * dvz;
+        if (newton_pair || j < nlocal) {
+          xsph[j][0] += mi * wij * dvx;
+          xsph[j][1] += mi * wij * dvy;
+          if (DIM == 3) xsph[j][2] += mi * wij * dvz;
+        }
+      }
+
+      if (newton_pair || j < nlocal) {
+        f[j].x -= mimj * fx;
+        f[j].y -= mimj * fy;
+        if (DIM == 3) f[j].z -= mimj * fz;
+        drho[j] += drho_j;
+      }
+      if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fc, dx, dy, dz);
+    }
+    f[i].x += mi * fxi;
+    f[i].y += mi * fyi;
+    if (DIM == 3) f[i].z += mi * fzi;
+    drho[i] += drhoi;
+    if (XSPH) {
+      xsph[i][0] += xsx;
+      xsph[i][1] += xsy;
+      xsph[i][2] += xsz;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(rho0, n + 1, "pair:rho0");
+  memory->create(c0, n + 1, "pair:c0");
+  memory->create(B, n + 1, "pair:B");
+  memory->create(mu, n + 1, "pair:mu");
+  memory->create(typeset, n + 1, "pair:typeset");
+  for (int i = 0; i <= n; i++) {
+    rho0[i] = c0[i] = B[i] = mu[i] = UNSET;
+    typeset[i] = 0;
+  }
+  memory->create(h, n + 1, n + 1, "pair:h");
+  memory->create(alpha, n + 1, n + 1, "pair:alpha");
+  memory->create(beta, n + 1, n + 1, "pair:beta");
+  memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(ihsq, n + 1, n + 1, "pair:ihsq");
+  memory->create(wfac, n + 1, n + 1, "pair:wfac");
+  memory->create(gfac, n + 1, n + 1, "pair:gfac");
+  memory->create(eta2, n + 1, n + 1, "pair:eta2");
+  memory->create(avc, n + 1, n + 1, "pair:avc");
+  memory->create(avb, n + 1, n + 1, "pair:avb");
+  memory->create(musum, n + 1, n + 1, "pair:musum");
+  memory->create(dfac, n + 1, n + 1, "pair:dfac");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/fluid-lj [kernel cubic|wendland] [delta D] [hydro yes|no] [xsph eps]
+                           [wall noslip|freeslip]
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::settings(int narg, char **arg)
+{
+  kernel = CUBIC;
+  delta = 0.1;
+  hydro_flag = 1;
+  xsph_eps = 0.0;
+  noslip = 1;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "kernel") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj kernel", error);
+      kernel = kernel_from_name(arg[iarg + 1]);
+      if (kernel < 0)
+        error->all(FLERR,
+                   "Pair style sph/fluid-lj kernel: unknown kernel '{}', expected 'cubic' or 'wendland'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "delta") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj delta", error);
+      delta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (delta < 0.0 || delta > 1.0)
+        error->all(FLERR,
+                   "Pair style sph/fluid-lj delta: expected a coefficient in [0,1] (0 switches "
+                   "delta-SPH off), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "hydro") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj hydro", error);
+      hydro_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "xsph") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj xsph", error);
+      xsph_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (xsph_eps < 0.0 || xsph_eps > 1.0)
+        error->all(FLERR,
+                   "Pair style sph/fluid-lj xsph: expected a coefficient in [0,1] (0 switches "
+                   "XSPH off), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "wall") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj wall", error);
+      if (strcmp(arg[iarg + 1], "noslip") == 0)
+        noslip = 1;
+      else if (strcmp(arg[iarg + 1], "freeslip") == 0)
+        noslip = 0;
+      else
+        error->all(FLERR, "Pair style sph/fluid-lj wall: expected 'noslip' or 'freeslip', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR,
+                 "Pair style sph/fluid-lj: unknown keyword '{}', expected kernel, delta, hydro, "
+                 "xsph or wall",
+                 arg[iarg]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::set_type_property(int t, double rho0_one, double c0_one, double mu_one)
+{
+  if (typeset[t] && (rho0[t] != rho0_one || c0[t] != c0_one || mu[t] != mu_one))
+    error->all(FLERR,
+               "Pair coeff sph/fluid-lj: atom type {} already has rho0 {} c0 {} mu {}, "
+               "a later pair_coeff gives rho0 {} c0 {} mu {}: rho0, c0 and mu are per type",
+               t, rho0[t], c0[t], mu[t], rho0_one, c0_one, mu_one);
+  rho0[t] = rho0_one;
+  c0[t] = c0_one;
+  mu[t] = mu_one;
+  B[t] = c0_one * c0_one * rho0_one / 7.0;
+  typeset[t] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho0 c0 h [alpha A] [beta B] [mu M]
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::coeff(int narg, char **arg)
+{
+  if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/fluid-lj (I J rho0 c0 h)", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double c0_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double h_one = utils::numeric(FLERR, arg[4], false, lmp);
+  if (rho0_one <= 0.0)
+    error->all(FLERR, "Pair coeff sph/fluid-lj: rho0 must be > 0 (kg/m^3), got {}", rho0_one);
+  if (c0_one <= 0.0)
+    error->all(FLERR, "Pair coeff sph/fluid-lj: c0 must be > 0 (m/s), got {}", c0_one);
+  if (h_one <= 0.0)
+    error->all(FLERR, "Pair coeff sph/fluid-lj: h must be > 0 (smoothing length, m), got {}", h_one);
+
+  double alpha_one = 0.02, beta_one = 0.0, mu_one = 1.0e-3;
+  int iarg = 5;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/fluid-lj ") + arg[iarg], error);
+    const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(arg[iarg], "alpha") == 0)
+      alpha_one = val;
+    else if (strcmp(arg[iarg], "beta") == 0)
+      beta_one = val;
+    else if (strcmp(arg[iarg], "mu") == 0)
+      mu_one = val;
+    else
+      error->all(FLERR, "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta or mu",
+                 arg[iarg]);
+    if (val < 0.0) error->all(FLERR, "Pair coeff sph/fluid-lj: {} must be >= 0, got {}", arg[iarg], val);
+    iarg += 2;
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) set_type_property(i, rho0_one, c0_one, mu_one);
+  for (int j = jlo; j <= jhi; j++) set_type_property(j, rho0_one, c0_one, mu_one);
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      h[i][j] = h_one;
+      alpha[i][j] = alpha_one;
+      beta[i][j] = beta_one;
+      cut[i][j] = SUPPORT * h_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Pair coeff sph/fluid-lj: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::init_style()
+{
+  phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
+  if (!force->newton_pair && comm->me == 0)
+    error->warning(FLERR, "Pair style sph/fluid-lj is faster with newton_pair on");
+  neighbor->add_request(this);
+
+  // gravity for the wall extrapolation and the hydrostatic part of delta-SPH: fix gravity
+  gptr = nullptr;
+  auto gfix = modify->get_fix_by_style("^gravity");
+  if (gfix.size() > 1 && comm->me == 0)
+    error->warning(FLERR, "Pair style sph/fluid-lj uses the gravity of fix {} and ignores the other {}",
+                   gfix[0]->id, gfix.size() - 1);
+  if (gfix.size() > 0) {
+    int dim = 0;
+    gptr = (double *) gfix[0]->extract("gvec", dim);
+  }
+
+  // Courant limit dt <= 0.25 h / c0 for the water types in use
+  double dtmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) {
+        const double dt = 0.25 * h[i][j] / MAX(c0[i], c0[j]);
+        if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
+      }
+  if (comm->me == 0 && dtmax > 0.0) {
+    utils::logmesg(lmp,
+                   "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, gravity from {}; "
+                   "Courant limit 0.25 h/c0 = {:.6g} s\n",
+                   kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
+                   xsph_eps, noslip ? "no-slip" : "free-slip",
+                   gptr ? std::string("fix ") + gfix[0]->id : std::string("nothing (g = 0)"), dtmax);
+    if (update->dt > dtmax)
+      error->warning(FLERR,
+                     "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit 0.25 h/c0 = "
+                     "{:.6g} s",
+                     update->dt, dtmax);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHFluidLJ::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style sph/fluid-lj: pair_coeff for types {} {} is not set", i, j);
+  h[j][i] = h[i][j];
+  alpha[j][i] = alpha[i][j];
+  beta[j][i] = beta[i][j];
+  cut[j][i] = cut[i][j];
+
+  // derived constants of the hot loop
+  const int dim = domain->dimension;
+  const double hh = h[i][j];
+  const double cbar = 0.5 * (c0[i] + c0[j]);
+  const double sigma = kernel_sigma(kernel, dim) / pow(hh, dim);
+  ihsq[i][j] = ihsq[j][i] = 1.0 / (hh * hh);
+  wfac[i][j] = wfac[j][i] = sigma;
+  gfac[i][j] = gfac[j][i] = sigma / (hh * hh);
+  eta2[i][j] = eta2[j][i] = 0.01 * hh * hh;
+  // Pi_ab rhobar = -alpha cbar h muab + beta h^2 muab^2 with muab = v.x / (r^2 + eta^2); the
+  // 1/rhobar = 2/(rho_a + rho_b) is folded in here
+  avc[i][j] = avc[j][i] = 2.0 * alpha[i][j] * cbar * hh;
+  avb[i][j] = avb[j][i] = 2.0 * beta[i][j] * hh * hh;
+  musum[i][j] = musum[j][i] = mu[i] + mu[j];
+  dfac[i][j] = dfac[j][i] = 2.0 * delta * hh * cbar;
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::write_restart_settings(FILE *fp)
+{
+  double s[5] = {(double) kernel, delta, (double) hydro_flag, xsph_eps, (double) noslip};
+  fwrite(s, sizeof(double), 5, fp);
+}
+
+void PairSPHFluidLJ::read_restart_settings(FILE *fp)
+{
+  double s[5];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 5, fp, nullptr, error);
+  MPI_Bcast(s, 5, MPI_DOUBLE, 0, world);
+  kernel = (int) s[0];
+  delta = s[1];
+  hydro_flag = (int) s[2];
+  xsph_eps = s[3];
+  noslip = (int) s[4];
+}
+
+void PairSPHFluidLJ::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; i++) {
+    double t[5] = {(double) typeset[i], rho0[i], c0[i], B[i], mu[i]};
+    fwrite(t, sizeof(double), 5, fp);
+  }
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        double p[3] = {h[i][j], alpha[i][j], beta[i][j]};
+        fwrite(p, sizeof(double), 3, fp);
+      }
+    }
+}
+
+void PairSPHFluidLJ::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int n = atom->ntypes;
+  const int me = comm->me;
+  for (int i = 1; i <= n; i++) {
+    double t[5];
+    if (me == 0) utils::sfread(FLERR, t, sizeof(double), 5, fp, nullptr, error);
+    MPI_Bcast(t, 5, MPI_DOUBLE, 0, world);
+    typeset[i] = (int) t[0];
+    rho0[i] = t[1];
+    c0[i] = t[2];
+    B[i] = t[3];
+    mu[i] = t[4];
+  }
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double p[3];
+        if (me == 0) utils::sfread(FLERR, p, sizeof(double), 3, fp, nullptr, error);
+        MPI_Bcast(p, 3, MPI_DOUBLE, 0, world);
+        h[i][j] = p[0];
+        alpha[i][j] = p[1];
+        beta[i][j] = p[2];
+        cut[i][j] = SUPPORT * p[0];
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPHFluidLJ::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "rho0") == 0) return (void *) rho0;
+  if (strcmp(str, "c0") == 0) return (void *) c0;
+  dim = 0;
+  if (strcmp(str, "xsph_eps") == 0) return (void *) &xsph_eps;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHFluidLJ::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                      int * /*pbc*/)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    buf[m++] = pres[j];
+    buf[m++] = rhoe[j];
+    buf[m++] = wvel[j][0];
+    buf[m++] = wvel[j][1];
+    buf[m++] = wvel[j][2];
+  }
+  return m;
+}
+
+void PairSPHFluidLJ::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    pres[i] = buf[m++];
+    rhoe[i] = buf[m++];
+    wvel[i][0] = buf[m++];
+    wvel[i][1] = buf[m++];
+    wvel[i][2] = buf[m++];
+  }
+}
+
+int PairSPHFluidLJ::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  const int ncol = (commflag == COMM_WALLSUM) ? 6 : 3;
+  double **a = (commflag == COMM_WALLSUM) ? wsum : xsph;
+  for (int i = first; i < last; i++)
+    for (int k = 0; k < ncol; k++) buf[m++] = a[i][k];
+  return m;
+}
+
+void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  const int ncol = (commflag == COMM_WALLSUM) ? 6 : 3;
+  double **a = (commflag == COMM_WALLSUM) ? wsum : xsph;
+  for (int i = 0; i < n; i++) {
+    const int j = list[i];
+    for (int k = 0; k < ncol; k++) a[j][k] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHFluidLJ::memory_usage()
+{
+  return (double) nmax * 16.0 * sizeof(double);
+}

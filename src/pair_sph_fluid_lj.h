@@ -1,0 +1,85 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CDSPH for LAMMPS: weakly compressible SPH water (paper Eqs. 2-3)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sph/fluid-lj,PairSPHFluidLJ);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPH_FLUID_LJ_H
+#define LMP_PAIR_SPH_FLUID_LJ_H
+
+#include "pair.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairSPHFluidLJ : public Pair {
+ public:
+  PairSPHFluidLJ(class LAMMPS *);
+  ~PairSPHFluidLJ() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // XSPH velocity correction of local atoms from the last force call (nullptr when off)
+  double **xsph_correction() const { return xsph_eps > 0.0 ? xsph : nullptr; }
+
+ protected:
+  int kernel;          // CDSPH::CUBIC or CDSPH::WENDLAND
+  double delta;        // delta-SPH coefficient (0 = off)
+  int hydro_flag;      // subtract the hydrostatic density difference in the delta term
+  double *gptr;        // gravity acceleration vector of fix gravity (nullptr: none)
+  double xsph_eps;     // XSPH coefficient (0 = off)
+  int noslip;          // walls: no-slip (1) or free-slip (0) for the laminar viscosity
+
+  // per type
+  double *rho0, *c0, *B, *mu;
+  int *typeset;
+  // per type pair
+  double **h, **alpha, **beta, **cut;
+  // per type pair, derived in init_one for the hot loop
+  double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac;
+
+  int phase_index;     // index of i_phase in atom->ivector
+  int nmax;
+  double *pres;        // pressure of local and ghost atoms
+  double *prho2;       // P / rho^2 of local and ghost atoms
+  double *rhoe;        // density used in the pair terms (walls: extrapolated)
+  double *irho;        // 1 / rhoe
+  double *hyd;         // rho / (7 (B + P)): d rho / d P of the Tait EOS
+  double *meff;        // mass used in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
+  double **xsph;       // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
+  double **wsum;       // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
+  double **wvel;       // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
+  int commflag;        // which arrays the pack/unpack comm functions move
+  bigint wall_list_build;     // neighbor->ncalls when wpairs was collected
+  std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
+
+  template <int KERNEL, int DELTA, int XSPH, int DIM> void eval();
+  template <int KERNEL> void wall_state(const double *);
+  void grow(int);
+  void allocate();
+  void set_type_property(int, double, double, double);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
