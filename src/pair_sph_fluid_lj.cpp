@@ -576,11 +576,11 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
 
 void PairSPHFluidLJ::set_type_property(int t, double rho0_one, double c0_one, double mu_one)
 {
-  if (typeset[t] && (rho0[t] != rho0_one || c0[t] != c0_one || mu[t] != mu_one))
-    error->all(FLERR,
-               "Pair coeff sph/fluid-lj: atom type {} already has rho0 {} c0 {} mu {}, "
-               "a later pair_coeff gives rho0 {} c0 {} mu {}: rho0, c0 and mu are per type",
-               t, rho0[t], c0[t], mu[t], rho0_one, c0_one, mu_one);
+  if (typeset[t] && (rho0[t] != rho0_one || c0[t] != c0_one || mu[t] != mu_one) && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair coeff sph/fluid-lj: rho0, c0 and mu are per type: type {} changes from "
+                   "rho0 {} c0 {} mu {} to rho0 {} c0 {} mu {} for all its pairs",
+                   t, rho0[t], c0[t], mu[t], rho0_one, c0_one, mu_one);
   rho0[t] = rho0_one;
   c0[t] = c0_one;
   mu[t] = mu_one;

@@ -16,7 +16,8 @@ variable        c0 equal 10*sqrt(2*${g}*2*${a})   # 10 x the free-fall speed fro
 variable        h equal ${hfac}*${dx}
 variable        B equal ${c0}^2*${rho0}/7
 variable        m equal ${rho0}*${dx}^2
-variable        dt equal 0.2*${h}/${c0}
+variable        cfl index 0.2                     # Courant number on h
+variable        dt equal ${cfl}*${h}/${c0}
 variable        nsteps equal round(${t_end}/${dt})
 variable        L equal 4*${a}
 variable        Ht equal 3*${a}
@@ -38,6 +39,7 @@ create_atoms    2 region walls
 group           water type 1
 group           walls type 2
 mass            * ${m}
+reset_atoms     id sort yes                       # the same IDs on any number of ranks
 # Verlet skin a quarter of the kernel support (2h), rebuilt when needed
 neighbor        $(0.5*v_h) bin
 neigh_modify    every 1 delay 0 check yes

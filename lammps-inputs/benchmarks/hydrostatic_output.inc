@@ -27,4 +27,4 @@ fix             settle water viscous ${gamma}
 run             ${nsettle}
 unfix           settle
 run             $(v_nsteps-v_nsettle)
-write_dump      water custom ${out}.final.dump id type x y vx vy c_rho modify sort id
+write_dump      all custom ${out}.final.dump id type x y z vx vy vz c_rho modify sort id format float %.16g

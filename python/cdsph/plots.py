@@ -1,0 +1,81 @@
+"""Figures of the water benchmarks (matplotlib, Agg backend)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import metrics, reference  # noqa: E402
+
+
+def dam_break(ours, a: float, out: str | Path, stock=None, title: str | None = None) -> Path:
+    """Surge front Z = x/a against T = t sqrt(2g/a): ours, stock and the experiments."""
+    fig, (ax, axh) = plt.subplots(1, 2, figsize=(10, 4))
+    k = np.sqrt(2 * reference.G / a)
+    ko, mm = reference.KOSHIZUKA_OKA_1996, reference.MARTIN_MOYCE_1952
+    ax.plot(ko[:, 0], ko[:, 1], "ks", mfc="none", label="Koshizuka & Oka 1996")
+    ax.plot(mm[:, 0], mm[:, 1], "k^", mfc="none", label="Martin & Moyce 1952")
+    for tab, lab, st in [(ours, "sph/fluid-lj", "C0-"), (stock, "stock sph/taitwater", "C3--")]:
+        if tab is None:
+            continue
+        e = metrics.front_error(tab["time"], tab["front"], a)
+        ax.plot(tab["time"] * k, tab["front"] / a, st, label=f"{lab} (RMS {100 * e.rms:.1f}%)")
+        axh.plot(tab["time"] * k, tab["height"] / (2 * a), st, label=lab)
+    ax.set_xlim(0, 3.5)
+    ax.set_ylim(1, 4.2)
+    ax.set_xlabel("T = t sqrt(2g/a)")
+    ax.set_ylabel("Z = front / a")
+    ax.legend(fontsize=8)
+    axh.set_xlabel("T = t sqrt(2g/a)")
+    axh.set_ylabel("height at left wall / 2a")
+    axh.set_xlim(0, 3.5)
+    axh.legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> Path:
+    """Probe pressures against time with the exact values; optional per-particle P(depth)."""
+    ncol = 2 if dumps else 1
+    fig, axes = plt.subplots(1, ncol, figsize=(5 * ncol, 4))
+    axes = np.atleast_1d(axes)
+    ax = axes[0]
+    for tab, lab, st in [(ours, "sph/fluid-lj", "-"), (stock, "stock", "--")]:
+        if tab is None:
+            continue
+        pb = tab.header_value("p_bottom")
+        pm = tab.header_value("p_mid")
+        ax.plot(tab["time"], tab["p_bottom"] / pb, "C0" + st, label=f"{lab}: bottom probe")
+        ax.plot(tab["time"], tab["p_mid"] / pm, "C1" + st, label=f"{lab}: mid-depth probe")
+    ax.axhline(1.0, color="k", lw=0.8)
+    ax.axhspan(0.99, 1.01, color="0.9", label="1% band")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("probe pressure / exact")
+    ax.set_ylim(0.95, 1.05)
+    ax.legend(fontsize=7)
+    if dumps:
+        ax2 = axes[1]
+        rho0, c0, surface = params["rho0"], params["c0"], params["surface"]
+        for (frame, lab), c in zip(dumps, ["C0", "C3"]):
+            d = surface - frame["y"]
+            p = reference.tait_pressure(frame["c_rho"], rho0, c0)
+            ax2.plot(d, p - reference.hydrostatic_pressure(d, rho0, c0), ".", ms=1.5, color=c,
+                     label=lab)
+        ax2.set_xlabel("depth (m)")
+        ax2.set_ylabel("P - P_exact (Pa)")
+        ax2.legend(fontsize=8, markerscale=6)
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out

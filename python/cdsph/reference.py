@@ -1,0 +1,41 @@
+"""Published and analytic references for the water benchmarks."""
+
+from __future__ import annotations
+
+import numpy as np
+
+G = 9.81
+
+# Surge front of an a x 2a column, Z = x/a against T = t sqrt(2 g / a).
+# Koshizuka & Oka (1996), Nucl. Sci. Eng. 123, 421-434 (a = 0.146 m, the geometry of
+# lammps-inputs/benchmarks/dam_break.in), and Martin & Moyce (1952), Phil. Trans. R. Soc. A 244,
+# 312-324, Fig. 3, n^2 = 2, a = 2.25 in; as digitised in PySPH (pysph/examples/db_exp_data.py).
+KOSHIZUKA_OKA_1996 = np.array(
+    [[0.0, 1.000], [0.381, 1.111], [0.769, 1.252], [1.153, 1.505], [1.537, 1.892],
+     [1.935, 2.241], [2.323, 2.615], [2.719, 3.003], [3.096, 3.624]])
+MARTIN_MOYCE_1952 = np.array(
+    [[0.832, 1.217], [1.219, 1.474], [1.997, 2.292], [2.547, 2.995], [3.345, 4.134],
+     [4.034, 4.944]])
+
+
+def ritter_front_speed(h0: float, g: float = G) -> float:
+    """Shallow-water (Ritter) front speed 2 sqrt(g h0): an upper bound for the surge."""
+    return 2.0 * np.sqrt(g * h0)
+
+
+def tait_B(rho0: float, c0: float) -> float:
+    return c0 * c0 * rho0 / 7.0
+
+
+def tait_pressure(rho, rho0: float, c0: float):
+    return tait_B(rho0, c0) * ((np.asarray(rho) / rho0) ** 7 - 1.0)
+
+
+def hydrostatic_pressure(depth, rho0: float, c0: float, g: float = G):
+    """Exact hydrostatic pressure of a Tait fluid at depth d below the free surface:
+    dP/dd = rho g, rho = rho0 (1 + P/B)^(1/7)  =>  P = B ((1 + 6 k d / 7)^(7/6) - 1), k = rho0 g / B.
+    Equals g times the mass above per unit area; rho0 g d to 0.3% for c0 = 40 m/s, H = 1 m."""
+    B = tait_B(rho0, c0)
+    k = rho0 * g / B
+    d = np.clip(np.asarray(depth, dtype=float), 0.0, None)
+    return B * ((1.0 + 6.0 * k * d / 7.0) ** (7.0 / 6.0) - 1.0)

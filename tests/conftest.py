@@ -1,0 +1,54 @@
+"""Shared helpers: run build/lmp on the repository's decks, serially or under mpirun."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+LMP = ROOT / "build" / "lmp"
+BENCH = ROOT / "lammps-inputs" / "benchmarks"
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: paper-resolution or sweep runs (pytest -m slow)")
+
+
+def mpi_env():
+    env = dict(os.environ)
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    env.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+    return env
+
+
+def run_lmp(deck, workdir, vars=None, np=1, check=True, stdin=None, cwd=None, timeout=900):
+    """Run ``lmp -in deck`` with index variables; the log goes to workdir/log.lammps.
+    Returns the CompletedProcess (stdout and stderr merged)."""
+    if not LMP.exists():
+        pytest.fail(f"{LMP} is missing: run scripts/setup.sh first")
+    workdir = Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    cmd = [str(LMP), "-log", str(workdir / "log.lammps")]
+    if deck is not None:
+        cmd += ["-in", str(deck)]
+    for k, v in (vars or {}).items():
+        cmd += ["-var", k, str(v)]
+    if np > 1:
+        mpirun = shutil.which("mpirun")
+        cmd = [mpirun, "--oversubscribe", "-np", str(np)] + cmd
+    p = subprocess.run(cmd, cwd=str(cwd or BENCH), env=mpi_env(), input=stdin, text=True,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
+    if check and p.returncode != 0:
+        raise AssertionError(f"lmp failed ({p.returncode}):\n{p.stdout[-4000:]}")
+    return p
+
+
+@pytest.fixture
+def lmp():
+    return run_lmp
