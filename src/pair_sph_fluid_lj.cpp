@@ -67,10 +67,13 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = nullptr;
   phase_index = -1;
   nmax = 0;
-  pres = prho2 = rhoe = irho = hyd = meff = nullptr;
+  pres = hyd = nullptr;
+  pk = nullptr;
+  acc = nullptr;
   xsph = wsum = wvel = nullptr;
   commflag = COMM_XSPH;
   wall_list_build = -1;
+  uniform_type = -1;
   comm_forward = 5;
   comm_reverse = 6;
 }
@@ -80,11 +83,9 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
 PairSPHFluidLJ::~PairSPHFluidLJ()
 {
   memory->destroy(pres);
-  memory->destroy(prho2);
-  memory->destroy(rhoe);
-  memory->destroy(irho);
+  memory->destroy(pk);
+  memory->destroy(acc);
   memory->destroy(hyd);
-  memory->destroy(meff);
   memory->destroy(xsph);
   memory->destroy(wsum);
   memory->destroy(wvel);
@@ -117,20 +118,16 @@ void PairSPHFluidLJ::grow(int n)
 {
   nmax = n;
   memory->destroy(pres);
-  memory->destroy(prho2);
-  memory->destroy(rhoe);
-  memory->destroy(irho);
+  memory->destroy(pk);
+  memory->destroy(acc);
   memory->destroy(hyd);
-  memory->destroy(meff);
   memory->destroy(xsph);
   memory->destroy(wsum);
   memory->destroy(wvel);
   memory->create(pres, nmax, "sph/fluid-lj:pres");
-  memory->create(prho2, nmax, "sph/fluid-lj:prho2");
-  memory->create(rhoe, nmax, "sph/fluid-lj:rhoe");
-  memory->create(irho, nmax, "sph/fluid-lj:irho");
+  memory->create(pk, nmax, "sph/fluid-lj:pk");
+  memory->create(acc, nmax, "sph/fluid-lj:acc");
   memory->create(hyd, nmax, "sph/fluid-lj:hyd");
-  memory->create(meff, nmax, "sph/fluid-lj:meff");
   memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");
   memory->create(wsum, nmax, 6, "sph/fluid-lj:wsum");
   memory->create(wvel, nmax, 3, "sph/fluid-lj:wvel");
@@ -152,18 +149,25 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
   const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
+  double **vv = atom->vest;
   int nwall = 0;
   for (int i = 0; i < nall; i++) {
     const int t = type[i];
-    meff[i] = rmass ? rmass[i] : mass[t];
+    PairAtom &a = pk[i];
+    a.m = rmass ? rmass[i] : mass[t];
+    a.v[0] = vv[i][0];
+    a.v[1] = vv[i][1];
+    a.v[2] = vv[i][2];
+    a.type = t;
+    a.phase = phase[i];
     if (phase[i] == BOUNDARY) {
       nwall++;
       continue;
     }
-    rhoe[i] = rho[i];
-    irho[i] = 1.0 / rho[i];
+    pk[i].rho = rho[i];
+    pk[i].irho = 1.0 / rho[i];
     pres[i] = tait_pressure(rho[i], rho0[t], B[t]);
-    prho2[i] = pres[i] * irho[i] * irho[i];
+    pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
     hyd[i] = rho[i] / (7.0 * (B[t] + pres[i]));
   }
 
@@ -186,13 +190,15 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
   const int dl = delta > 0.0;
   const int hy = hydro_flag && gptr;
   const int d3 = domain->dimension == 3;
-  // template arguments: kernel, delta-SPH (0 off, 1 on, 2 with hydrostatic part removed), XSPH,
-  // dimension
+  // template arguments: kernel, delta-SPH (0 off, 1 on, 2 with hydrostatic part removed),
+  // one set of pair constants for all type pairs, dimension
+  if (uniform_type < 0) find_uniform();
+  const int uni = uniform_type > 0;
 #define CDSPH_EVAL_D(K, D)                                                      \
   if (d3)                                                                        \
-    xs ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>();                                \
+    uni ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>();                               \
   else                                                                           \
-    xs ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
+    uni ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
 #define CDSPH_EVAL_K(K)                                                         \
   if (!dl) {                                                                     \
     CDSPH_EVAL_D(K, 0)                                                           \
@@ -214,6 +220,27 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
     comm->reverse_comm(this, 3);
   }
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   uniform_type = a type whose pair constants every set type pair shares, else 0
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::find_uniform()
+{
+  const int n = atom->ntypes;
+  int t0 = 0;
+  for (int i = 1; i <= n && !t0; i++)
+    if (setflag[i][i]) t0 = i;
+  int same = t0 > 0;
+  for (int i = 1; i <= n && same; i++)
+    for (int j = i; j <= n && same; j++) {
+      if (!setflag[i][j]) continue;
+      double **tab[] = {cutsq, ihsq, gfac, eta2, avc, avb, musum, dfac, wfac};
+      for (auto t : tab)
+        if (t[i][j] != t[t0][t0]) same = 0;
+    }
+  uniform_type = same ? t0 : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -305,8 +332,8 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
       wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
     if (p < 0.0) p = 0.0;    // walls push, never pull
     pres[i] = p;
-    rhoe[i] = (p > 0.0) ? rho0[t] * pow(1.0 + p / B[t], 1.0 / 7.0) : rho0[t];
-    rho[i] = rhoe[i];    // for output; walls are not integrated
+    pk[i].rho = (p > 0.0) ? rho0[t] * pow(1.0 + p / B[t], 1.0 / 7.0) : rho0[t];
+    rho[i] = pk[i].rho;    // for output; walls are not integrated
   }
   commflag = COMM_WALLSTATE;
   comm->forward_comm(this, 5);
@@ -314,16 +341,16 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   for (int i = 0; i < nall; i++) {
     if (phase[i] != BOUNDARY) continue;
     const int t = type[i];
-    irho[i] = 1.0 / rhoe[i];
-    prho2[i] = pres[i] * irho[i] * irho[i];
+    pk[i].irho = 1.0 / pk[i].rho;
+    pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
     hyd[i] = 0.0;
-    meff[i] *= rhoe[i] / rho0[t];
+    pk[i].m *= pk[i].rho / rho0[t];
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
+template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 {
   const dbl3 *_noalias const x = (dbl3 *) atom->x[0];
   const dbl3 *_noalias const v = (dbl3 *) atom->vest[0];
@@ -337,14 +364,21 @@ template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
   const double gy = (DELTA == 2) ? gptr[1] : 0.0;
   const double gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
 
-  const double *const meff = this->meff;
-  const double *const rhoe = this->rhoe;
-  const double *const irho = this->irho;
-  const double *const prho2 = this->prho2;
+  const PairAtom *_noalias const pk = this->pk;
   const double *const hyd = this->hyd;
   double **const wvel = this->wvel;
   double **const xsph = this->xsph;
   const double xsph_eps = this->xsph_eps;
+
+  const int xs = xsph_eps > 0.0;
+  // one set of pair constants for every type pair (the usual case): keep them in registers
+  const int tu = uniform_type;
+  const double u_cutsq = cutsq[tu][tu], u_ihsq = ihsq[tu][tu], u_gfac = gfac[tu][tu];
+  const double u_eta2 = eta2[tu][tu], u_avc = avc[tu][tu], u_avb = avb[tu][tu];
+  const double u_musum = musum[tu][tu], u_dfac = dfac[tu][tu], u_wfac = wfac[tu][tu];
+  PairAcc *_noalias const acc = this->acc;
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) acc[i].f[0] = acc[i].f[1] = acc[i].f[2] = acc[i].drho = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -358,10 +392,10 @@ template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
     const int itype = type[i];
     const double xi = x[i].x, yi = x[i].y, zi = (DIM == 3) ? x[i].z : 0.0;
     const double vxi = v[i].x, vyi = v[i].y, vzi = (DIM == 3) ? v[i].z : 0.0;
-    const double mi = meff[i];
-    const double rhoi = rhoe[i];
-    const double irhoi = irho[i];
-    const double pri = prho2[i];
+    const double mi = pk[i].m;
+    const double rhoi = pk[i].rho;
+    const double irhoi = pk[i].irho;
+    const double pri = pk[i].prho2;
     const double *vli = (pi == BOUNDARY) ? wvel[i] : &v[i].x;    // laminar-term velocity (walls)
     const double dpi = -rho0[itype] * hyd[i];                  // d rho_i / d (g . x_ab)
     const double *cutsqi = cutsq[itype];
@@ -380,42 +414,45 @@ template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int pj = phase[j];
-      if (pj != WATER && pj != BOUNDARY) continue;
-      if (pi == BOUNDARY && pj == BOUNDARY) continue;
-      const int jtype = type[j];
+      // distance from LAMMPS' x first: a quarter of the listed pairs are in the skin only
       const double dx = xi - x[j].x;
       const double dy = yi - x[j].y;
       const double dz = (DIM == 3) ? zi - x[j].z : 0.0;
       const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsqi[jtype]) continue;
+      if (UNI && rsq >= u_cutsq) continue;
+      const PairAtom &aj = pk[j];
+      const int pj = aj.phase;
+      if (pj != WATER && pj != BOUNDARY) continue;
+      if (pi == BOUNDARY && pj == BOUNDARY) continue;
+      const int jtype = aj.type;
+      if (!UNI && rsq >= cutsqi[jtype]) continue;
 
       double w, dwq;
-      shape_in<KERNEL>(sqrt(rsq * ihsqi[jtype]), w, dwq);
+      shape_in<KERNEL>(sqrt(rsq * (UNI ? u_ihsq : ihsqi[jtype])), w, dwq);
       // grad_a W_ab = x_ab * F, F = (dW/dr)/r < 0
-      const double F = gfaci[jtype] * dwq;
+      const double F = (UNI ? u_gfac : gfaci[jtype]) * dwq;
 
-      const double mj = meff[j];
-      const double irhoj = irho[j];
-      const double dvx = vxi - v[j].x;
-      const double dvy = vyi - v[j].y;
-      const double dvz = (DIM == 3) ? vzi - v[j].z : 0.0;
+      const double mj = aj.m;
+      const double irhoj = aj.irho;
+      const double dvx = vxi - aj.v[0];
+      const double dvy = vyi - aj.v[1];
+      const double dvz = (DIM == 3) ? vzi - aj.v[2] : 0.0;
       const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-      const double ir2 = 1.0 / (rsq + eta2i[jtype]);
+      const double ir2 = 1.0 / (rsq + (UNI ? u_eta2 : eta2i[jtype]));
 
       // pressure and Monaghan artificial viscosity (central)
-      double pterm = pri + prho2[j];
-      if (vdotr < 0.0) {
-        const double muab = vdotr * ir2;    // times h, folded into avc and avb
-        // 1/rhobar taken as the mean of 1/rho_a and 1/rho_b (differs by (drho/rho)^2 ~ 1e-5)
-        pterm += (-avci[jtype] + avbi[jtype] * muab) * muab * 0.25 * (irhoi + irhoj);
-      }
+      // branch-free: mu_ab = 0 for separating pairs (v_ab . x_ab >= 0)
+      // 1/rhobar taken as the mean of 1/rho_a and 1/rho_b (differs by (drho/rho)^2 ~ 1e-5)
+      const double muab = (vdotr < 0.0 ? vdotr : 0.0) * ir2;    // times h, folded into avc, avb
+      const double pterm = pri + aj.prho2 +
+          (-(UNI ? u_avc : avci[jtype]) + (UNI ? u_avb : avbi[jtype]) * muab) * muab * 0.25 *
+              (irhoi + irhoj);
       const double fc = -pterm * F;    // times m_i m_j x_ab
       // Morris laminar viscosity (along v_ab; walls use their no-slip velocity)
-      const double fl = musumi[jtype] * irhoi * irhoj * F * rsq * ir2;
+      const double fl = (UNI ? u_musum : musumi[jtype]) * irhoi * irhoj * F * rsq * ir2;
       double lvx = dvx, lvy = dvy, lvz = dvz;
       if (pi == BOUNDARY || pj == BOUNDARY) {
-        const double *vlj = (pj == BOUNDARY) ? wvel[j] : &v[j].x;
+        const double *vlj = (pj == BOUNDARY) ? wvel[j] : aj.v;
         lvx = vli[0] - vlj[0];
         lvy = vli[1] - vlj[1];
         lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
@@ -435,18 +472,18 @@ template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
 
       // delta-SPH density diffusion between water particles
       if (DELTA && pi == WATER && pj == WATER) {
-        double drh = rhoe[j] - rhoi;    // rho_b - rho_a
+        double drh = aj.rho - rhoi;    // rho_b - rho_a
         // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba: to first order in
         // dP/(B + P_a) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference)
         if (DELTA == 2) drh -= dpi * (gx * dx + gy * dy + gz * dz);
-        const double dcoef = -dfaci[jtype] * drh * F;
+        const double dcoef = -(UNI ? u_dfac : dfaci[jtype]) * drh * F;
         drho_i += dcoef * mj * irhoj;
         drho_j -= dcoef * mi * irhoi;
       }
       drhoi += drho_i;
 
-      if (XSPH && pi == WATER && pj == WATER) {
-        const double wij = 0.5 * wfaci[jtype] * w * xsph_eps * (irhoi + irhoj);
+      if (xs && pi == WATER && pj == WATER) {
+        const double wij = 0.5 * (UNI ? u_wfac : wfaci[jtype]) * w * xsph_eps * (irhoi + irhoj);
         xsx -= mj * wij * dvx;
         xsy -= mj * wij * dvy;
         xsz -= mj * wij * dvz;
@@ -458,22 +495,32 @@ template <int KERNEL, int DELTA, int XSPH, int DIM> void PairSPHFluidLJ::eval()
       }
 
       if (newton_pair || j < nlocal) {
-        f[j].x -= mimj * fx;
-        f[j].y -= mimj * fy;
-        if (DIM == 3) f[j].z -= mimj * fz;
-        drho[j] += drho_j;
+        PairAcc &cj = acc[j];
+        cj.f[0] -= mimj * fx;
+        cj.f[1] -= mimj * fy;
+        if (DIM == 3) cj.f[2] -= mimj * fz;
+        cj.drho += drho_j;
       }
       if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fc, dx, dy, dz);
     }
-    f[i].x += mi * fxi;
-    f[i].y += mi * fyi;
-    if (DIM == 3) f[i].z += mi * fzi;
-    drho[i] += drhoi;
-    if (XSPH) {
+    PairAcc &ci = acc[i];
+    ci.f[0] += mi * fxi;
+    ci.f[1] += mi * fyi;
+    if (DIM == 3) ci.f[2] += mi * fzi;
+    ci.drho += drhoi;
+    if (xs) {
       xsph[i][0] += xsx;
       xsph[i][1] += xsy;
       xsph[i][2] += xsz;
     }
+  }
+
+  const int nsum = newton_pair ? nall : nlocal;
+  for (int i = 0; i < nsum; i++) {
+    f[i].x += acc[i].f[0];
+    f[i].y += acc[i].f[1];
+    f[i].z += acc[i].f[2];
+    drho[i] += acc[i].drho;
   }
 }
 
@@ -651,6 +698,7 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
 void PairSPHFluidLJ::init_style()
 {
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
+  uniform_type = -1;    // decided at the first compute, after init_one
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR, "Pair style sph/fluid-lj is faster with newton_pair on");
   neighbor->add_request(this);
@@ -809,7 +857,7 @@ int PairSPHFluidLJ::pack_forward_comm(int n, int *list, double *buf, int /*pbc_f
   for (int i = 0; i < n; i++) {
     const int j = list[i];
     buf[m++] = pres[j];
-    buf[m++] = rhoe[j];
+    buf[m++] = pk[j].rho;
     buf[m++] = wvel[j][0];
     buf[m++] = wvel[j][1];
     buf[m++] = wvel[j][2];
@@ -823,7 +871,7 @@ void PairSPHFluidLJ::unpack_forward_comm(int n, int first, double *buf)
   const int last = first + n;
   for (int i = first; i < last; i++) {
     pres[i] = buf[m++];
-    rhoe[i] = buf[m++];
+    pk[i].rho = buf[m++];
     wvel[i][0] = buf[m++];
     wvel[i][1] = buf[m++];
     wvel[i][2] = buf[m++];

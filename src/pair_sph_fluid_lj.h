@@ -60,19 +60,31 @@ class PairSPHFluidLJ : public Pair {
   int phase_index;     // index of i_phase in atom->ivector
   int nmax;
   double *pres;        // pressure of local and ghost atoms
-  double *prho2;       // P / rho^2 of local and ghost atoms
-  double *rhoe;        // density used in the pair terms (walls: extrapolated)
-  double *irho;        // 1 / rhoe
+  // what the pair loop reads of atom j inside the cutoff, packed into one 64-byte record
+  struct PairAtom {
+    double m;        // mass in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
+    double v[3];     // velocity estimate vest
+    double irho;     // 1 / rho
+    double prho2;    // P / rho^2
+    double rho;      // density in the pair terms (walls: extrapolated)
+    int type, phase;
+  };
+  PairAtom *pk;        // local and ghost atoms
+  struct PairAcc {
+    double f[3], drho;
+  };
+  PairAcc *acc;        // force and drho/dt accumulated by the loop, added to atom->f, drho after
   double *hyd;         // rho / (7 (B + P)): d rho / d P of the Tait EOS
-  double *meff;        // mass used in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
   double **xsph;       // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
   double **wsum;       // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
   double **wvel;       // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
   int commflag;        // which arrays the pack/unpack comm functions move
+  int uniform_type;    // >0: every set type pair has the constants of (t,t); 0: not; -1: unknown
   bigint wall_list_build;     // neighbor->ncalls when wpairs was collected
   std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
 
-  template <int KERNEL, int DELTA, int XSPH, int DIM> void eval();
+  template <int KERNEL, int DELTA, int UNI, int DIM> void eval();
+  void find_uniform();
   template <int KERNEL> void wall_state(const double *);
   void grow(int);
   void allocate();
