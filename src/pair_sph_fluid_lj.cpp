@@ -67,7 +67,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = nullptr;
   phase_index = -1;
   nmax = 0;
-  pres = hyd = nullptr;
+  pres = nullptr;
   pk = nullptr;
   acc = nullptr;
   xsph = wsum = wvel = nullptr;
@@ -85,7 +85,6 @@ PairSPHFluidLJ::~PairSPHFluidLJ()
   memory->destroy(pres);
   memory->destroy(pk);
   memory->destroy(acc);
-  memory->destroy(hyd);
   memory->destroy(xsph);
   memory->destroy(wsum);
   memory->destroy(wvel);
@@ -120,14 +119,12 @@ void PairSPHFluidLJ::grow(int n)
   memory->destroy(pres);
   memory->destroy(pk);
   memory->destroy(acc);
-  memory->destroy(hyd);
   memory->destroy(xsph);
   memory->destroy(wsum);
   memory->destroy(wvel);
   memory->create(pres, nmax, "sph/fluid-lj:pres");
   memory->create(pk, nmax, "sph/fluid-lj:pk");
   memory->create(acc, nmax, "sph/fluid-lj:acc");
-  memory->create(hyd, nmax, "sph/fluid-lj:hyd");
   memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");
   memory->create(wsum, nmax, 6, "sph/fluid-lj:wsum");
   memory->create(wvel, nmax, 3, "sph/fluid-lj:wvel");
@@ -168,7 +165,7 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
     pk[i].irho = 1.0 / rho[i];
     pres[i] = tait_pressure(rho[i], rho0[t], B[t]);
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
-    hyd[i] = rho[i] / (7.0 * (B[t] + pres[i]));
+    pk[i].hrho = -rho0[t] * rho[i] / (7.0 * (B[t] + pres[i]));
   }
 
   // wall pressure, density and no-slip velocity extrapolated from the fluid (Adami et al. 2012)
@@ -343,7 +340,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     const int t = type[i];
     pk[i].irho = 1.0 / pk[i].rho;
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
-    hyd[i] = 0.0;
+    pk[i].hrho = 0.0;
     pk[i].m *= pk[i].rho / rho0[t];
   }
 }
@@ -365,7 +362,6 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   const double gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
 
   const PairAtom *_noalias const pk = this->pk;
-  const double *const hyd = this->hyd;
   double **const wvel = this->wvel;
   double **const xsph = this->xsph;
   const double xsph_eps = this->xsph_eps;
@@ -397,7 +393,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
     const double irhoi = pk[i].irho;
     const double pri = pk[i].prho2;
     const double *vli = (pi == BOUNDARY) ? wvel[i] : &v[i].x;    // laminar-term velocity (walls)
-    const double dpi = -rho0[itype] * hyd[i];                  // d rho_i / d (g . x_ab)
+    const double hrhoi = pk[i].hrho;
     const double *cutsqi = cutsq[itype];
     const double *ihsqi = ihsq[itype];
     const double *gfaci = gfac[itype];
@@ -473,9 +469,11 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       // delta-SPH density diffusion between water particles
       if (DELTA && pi == WATER && pj == WATER) {
         double drh = aj.rho - rhoi;    // rho_b - rho_a
-        // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba: to first order in
-        // dP/(B + P_a) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference)
-        if (DELTA == 2) drh -= dpi * (gx * dx + gy * dy + gz * dz);
+        // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba, to first order in
+        // dP/(B + P) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference), with d rho/d P of the
+        // Tait EOS averaged over a and b so that the term is antisymmetric: the pair gives the
+        // same result from either side, on any rank
+        if (DELTA == 2) drh -= 0.5 * (hrhoi + aj.hrho) * (gx * dx + gy * dy + gz * dz);
         const double dcoef = -(UNI ? u_dfac : dfaci[jtype]) * drh * F;
         drho_i += dcoef * mj * irhoj;
         drho_j -= dcoef * mi * irhoi;

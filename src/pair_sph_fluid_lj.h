@@ -60,13 +60,14 @@ class PairSPHFluidLJ : public Pair {
   int phase_index;     // index of i_phase in atom->ivector
   int nmax;
   double *pres;        // pressure of local and ghost atoms
-  // what the pair loop reads of atom j inside the cutoff, packed into one 64-byte record
+  // what the pair loop reads of atom j inside the cutoff, packed into one 80-byte record
   struct PairAtom {
     double m;        // mass in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
     double v[3];     // velocity estimate vest
     double irho;     // 1 / rho
     double prho2;    // P / rho^2
     double rho;      // density in the pair terms (walls: extrapolated)
+    double hrho;     // -rho0 d rho / d P = -rho0 rho / (7 (B + P)) (Tait), for the hydrostatic part
     int type, phase;
   };
   PairAtom *pk;        // local and ghost atoms
@@ -74,7 +75,6 @@ class PairSPHFluidLJ : public Pair {
     double f[3], drho;
   };
   PairAcc *acc;        // force and drho/dt accumulated by the loop, added to atom->f, drho after
-  double *hyd;         // rho / (7 (B + P)): d rho / d P of the Tait EOS
   double **xsph;       // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
   double **wsum;       // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
   double **wvel;       // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
