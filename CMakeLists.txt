@@ -86,6 +86,7 @@ if(CDSPH_BUILD_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/cdsph_plugin.c
   add_library(cdsphplugin MODULE "${CMAKE_CURRENT_SOURCE_DIR}/src/cdsph_plugin.cpp" ${CDSPH_SOURCES})
   target_include_directories(cdsphplugin PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CDSPH_LAMMPS_DIR}/src")
   target_compile_definitions(cdsphplugin PRIVATE LAMMPS_SMALLBIG)
+  find_package(MPI REQUIRED COMPONENTS CXX)
   target_link_libraries(cdsphplugin PRIVATE MPI::MPI_CXX)
   set_target_properties(cdsphplugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
   add_dependencies(cdsphplugin lammps)

@@ -50,7 +50,7 @@ def main():
     a = 0.146
     dx = a / math.sqrt(args.water / 2)
     c0 = 10 * math.sqrt(2 * 9.81 * 2 * a)
-    dt = 0.2 * 2.0 * dx / c0
+    dt = 0.125 * 2.0 * dx / c0    # the decks: Courant number 0.125 on h = 2 dx
     t_end = args.steps * dt
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)

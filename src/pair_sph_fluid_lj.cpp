@@ -12,6 +12,8 @@
      EOS          P = c0^2 rho0 / 7 ((rho/rho0)^7 - 1)                         (Tait, gamma 7)
      Pi_ab        (-alpha cbar mu_ab + beta mu_ab^2) / rhobar, mu_ab = h v_ab.x_ab / (r^2 + 0.01 h^2)
                   when v_ab.x_ab < 0                                          (Monaghan 1992)
+     repulsion    water-wall: dv_a/dt += chi [(r0/r)^12 - (r0/r)^4] x_ab / r^2 for r < r0 (paper
+                  Eq. 18, Monaghan 1994), equal and opposite on the wall
      XSPH         dx_a/dt = v_a + eps sum_b m_b / rhobar_ab (v_b - v_a) W_ab  (Monaghan 1989)
                   (1/rhobar is the mean of 1/rho_a and 1/rho_b in both)
    Walls (phase BOUNDARY) follow Adami, Hu & Adams (2012): each step a wall particle w takes
@@ -44,6 +46,7 @@ using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 static constexpr double UNSET = -1.0;
+static constexpr double CFL_MAX = 0.15;    // largest stable dt c0 / h measured (dam break)
 enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE };
 
 /* ---------------------------------------------------------------------- */
@@ -64,7 +67,8 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   rho0 = c0 = B = mu = nullptr;
   typeset = nullptr;
   h = alpha = beta = cut = nullptr;
-  ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = nullptr;
+  ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = r0sq = nullptr;
+  chi = r0 = nullptr;
   phase_index = -1;
   nmax = 0;
   pres = nullptr;
@@ -107,6 +111,9 @@ PairSPHFluidLJ::~PairSPHFluidLJ()
     memory->destroy(avc);
     memory->destroy(avb);
     memory->destroy(musum);
+    memory->destroy(chi);
+    memory->destroy(r0);
+    memory->destroy(r0sq);
     memory->destroy(dfac);
   }
 }
@@ -233,7 +240,7 @@ void PairSPHFluidLJ::find_uniform()
   for (int i = 1; i <= n && same; i++)
     for (int j = i; j <= n && same; j++) {
       if (!setflag[i][j]) continue;
-      double **tab[] = {cutsq, ihsq, gfac, eta2, avc, avb, musum, dfac, wfac};
+      double **tab[] = {cutsq, ihsq, gfac, eta2, avc, avb, musum, dfac, wfac, chi, r0sq};
       for (auto t : tab)
         if (t[i][j] != t[t0][t0]) same = 0;
     }
@@ -447,15 +454,24 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       // Morris laminar viscosity (along v_ab; walls use their no-slip velocity)
       const double fl = (UNI ? u_musum : musumi[jtype]) * irhoi * irhoj * F * rsq * ir2;
       double lvx = dvx, lvy = dvy, lvz = dvz;
+      double fr = fc;
       if (pi == BOUNDARY || pj == BOUNDARY) {
         const double *vlj = (pj == BOUNDARY) ? wvel[j] : aj.v;
         lvx = vli[0] - vlj[0];
         lvy = vli[1] - vlj[1];
         lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
+        // water-wall repulsion (paper Eq. 18): acceleration chi [(r0/r)^12 - (r0/r)^4] x / r^2
+        // of the water particle, equal and opposite force on the wall; a safety net for splashes
+        // that reach a wall with too few neighbours for the extrapolated wall pressure
+        if (rsq < r0sq[itype][jtype]) {
+          const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
+          const double flj = chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
+          fr += flj / ((pi == WATER) ? mj : mi);    // the loop multiplies by m_i m_j
+        }
       }
-      const double fx = fc * dx + fl * lvx;
-      const double fy = fc * dy + fl * lvy;
-      const double fz = fc * dz + fl * lvz;
+      const double fx = fr * dx + fl * lvx;
+      const double fy = fr * dy + fl * lvy;
+      const double fz = fr * dz + fl * lvz;
       const double mimj = mi * mj;
       fxi += mj * fx;
       fyi += mj * fy;
@@ -552,6 +568,9 @@ void PairSPHFluidLJ::allocate()
   memory->create(avc, n + 1, n + 1, "pair:avc");
   memory->create(avb, n + 1, n + 1, "pair:avb");
   memory->create(musum, n + 1, n + 1, "pair:musum");
+  memory->create(chi, n + 1, n + 1, "pair:chi");
+  memory->create(r0, n + 1, n + 1, "pair:r0");
+  memory->create(r0sq, n + 1, n + 1, "pair:r0sq");
   memory->create(dfac, n + 1, n + 1, "pair:dfac");
 }
 
@@ -656,7 +675,7 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   if (h_one <= 0.0)
     error->all(FLERR, "Pair coeff sph/fluid-lj: h must be > 0 (smoothing length, m), got {}", h_one);
 
-  double alpha_one = 0.02, beta_one = 0.0, mu_one = 1.0e-3;
+  double alpha_one = 0.02, beta_one = 0.0, mu_one = 1.0e-3, chi_one = -1.0, r0_one = -1.0;
   int iarg = 5;
   while (iarg < narg) {
     if (iarg + 2 > narg)
@@ -668,8 +687,13 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
       beta_one = val;
     else if (strcmp(arg[iarg], "mu") == 0)
       mu_one = val;
+    else if (strcmp(arg[iarg], "chi") == 0)
+      chi_one = val;
+    else if (strcmp(arg[iarg], "r0") == 0)
+      r0_one = val;
     else
-      error->all(FLERR, "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta or mu",
+      error->all(FLERR,
+                 "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
                  arg[iarg]);
     if (val < 0.0) error->all(FLERR, "Pair coeff sph/fluid-lj: {} must be >= 0, got {}", arg[iarg], val);
     iarg += 2;
@@ -681,6 +705,8 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       h[i][j] = h_one;
+      chi[i][j] = chi_one;
+      r0[i][j] = r0_one;
       alpha[i][j] = alpha_one;
       beta[i][j] = beta_one;
       cut[i][j] = SUPPORT * h_one;
@@ -712,26 +738,29 @@ void PairSPHFluidLJ::init_style()
     gptr = (double *) gfix[0]->extract("gvec", dim);
   }
 
-  // Courant limit dt <= 0.25 h / c0 for the water types in use
+  // Courant limit dt <= 0.15 h / c0 for the water types in use: measured on the dam break with
+  // the Wendland kernel and h = 2 dx, 0.2 h/c0 diverges after the impact on the far wall, while
+  // 0.15 and 0.125 run to the end (docs/validation.md)
   double dtmax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
-        const double dt = 0.25 * h[i][j] / MAX(c0[i], c0[j]);
+        const double dt = CFL_MAX * h[i][j] / MAX(c0[i], c0[j]);
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(lmp,
                    "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, gravity from {}; "
-                   "Courant limit 0.25 h/c0 = {:.6g} s\n",
+                   "Courant limit {} h/c0 = {:.6g} s\n",
                    kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
                    xsph_eps, noslip ? "no-slip" : "free-slip",
-                   gptr ? std::string("fix ") + gfix[0]->id : std::string("nothing (g = 0)"), dtmax);
+                   gptr ? std::string("fix ") + gfix[0]->id : std::string("nothing (g = 0)"), CFL_MAX,
+                   dtmax);
     if (update->dt > dtmax)
       error->warning(FLERR,
-                     "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit 0.25 h/c0 = "
+                     "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
                      "{:.6g} s",
-                     update->dt, dtmax);
+                     update->dt, CFL_MAX, dtmax);
   }
 }
 
@@ -760,6 +789,14 @@ double PairSPHFluidLJ::init_one(int i, int j)
   avc[i][j] = avc[j][i] = 2.0 * alpha[i][j] * cbar * hh;
   avb[i][j] = avb[j][i] = 2.0 * beta[i][j] * hh * hh;
   musum[i][j] = musum[j][i] = mu[i] + mu[j];
+  // repulsion defaults: chi = (0.1 c0)^2, the squared velocity scale of a Mach-0.1 flow (paper:
+  // "same order of magnitude as the square of particle velocity"); r0 = h/2, the initial spacing
+  // for h = 2 dx; chi = 0 switches it off
+  if (chi[i][j] < 0.0) chi[i][j] = 0.01 * cbar * cbar;
+  if (r0[i][j] < 0.0) r0[i][j] = 0.5 * hh;
+  chi[j][i] = chi[i][j];
+  r0[j][i] = r0[i][j];
+  r0sq[i][j] = r0sq[j][i] = (chi[i][j] > 0.0) ? r0[i][j] * r0[i][j] : 0.0;
   dfac[i][j] = dfac[j][i] = 2.0 * delta * hh * cbar;
   return cut[i][j];
 }
@@ -796,8 +833,8 @@ void PairSPHFluidLJ::write_restart(FILE *fp)
     for (int j = i; j <= n; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        double p[3] = {h[i][j], alpha[i][j], beta[i][j]};
-        fwrite(p, sizeof(double), 3, fp);
+        double p[5] = {h[i][j], alpha[i][j], beta[i][j], chi[i][j], r0[i][j]};
+        fwrite(p, sizeof(double), 5, fp);
       }
     }
 }
@@ -823,12 +860,14 @@ void PairSPHFluidLJ::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        double p[3];
-        if (me == 0) utils::sfread(FLERR, p, sizeof(double), 3, fp, nullptr, error);
-        MPI_Bcast(p, 3, MPI_DOUBLE, 0, world);
+        double p[5];
+        if (me == 0) utils::sfread(FLERR, p, sizeof(double), 5, fp, nullptr, error);
+        MPI_Bcast(p, 5, MPI_DOUBLE, 0, world);
         h[i][j] = p[0];
         alpha[i][j] = p[1];
         beta[i][j] = p[2];
+        chi[i][j] = p[3];
+        r0[i][j] = p[4];
         cut[i][j] = SUPPORT * p[0];
       }
     }

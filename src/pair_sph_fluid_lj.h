@@ -54,8 +54,9 @@ class PairSPHFluidLJ : public Pair {
   int *typeset;
   // per type pair
   double **h, **alpha, **beta, **cut;
+  double **chi, **r0;    // water-wall repulsion chi [(r0/r)^12 - (r0/r)^4] x / r^2 (paper Eq. 18)
   // per type pair, derived in init_one for the hot loop
-  double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac;
+  double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac, **r0sq;
 
   int phase_index;     // index of i_phase in atom->ivector
   int nmax;

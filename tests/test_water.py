@@ -146,9 +146,10 @@ def _state(path):
 
 @pytest.mark.parametrize("nranks", [2, 3])
 def test_ranks_agree(tmp_path, nranks):
-    """1, 2 and 3 ranks give the same state after ~330 steps of the dam break (front crossing the
-    subdomain boundaries) to round-off: the summation order differs, nothing else. Tolerances:
-    1e-10 m in position (3e-8 dx), 1e-8 m/s in velocity, 1e-9 kg/m3 in density."""
+    """1, 2 and 3 ranks give the same state after ~520 steps of the dam break (load-balanced
+    subdomains cut through the water column) to round-off: the summation order differs, nothing
+    else (measured differences ~1e-16 m after one step, ~1e-14 after 200). Tolerances: 1e-10 m
+    in position (1e-8 dx), 1e-8 m/s in velocity, 1e-9 kg/m3 in density."""
     ref = tmp_path / "np1"
     run_lmp(BENCH / "dam_break.in", ref, {"dx": DX_DAM, "t_end": 0.04, "out": ref / "db"})
     par = tmp_path / f"np{nranks}"
@@ -371,7 +372,7 @@ def test_requires_atom_style_sph(tmp_path):
 
 
 def test_diverging_run_stops_with_message(tmp_path):
-    """At 15 times the deck's time step (Courant number 3 on h) the dam break blows up; the
+    """At 24 times the deck's time step (Courant number 3 on h) the dam break blows up; the
     integrator stops the run at the first non-finite state or supersonic particle, naming the atom,
     its place and the step, and the pair style has warned about the Courant limit beforehand."""
     p = run_lmp(BENCH / "dam_break.in", tmp_path,
@@ -380,3 +381,45 @@ def test_diverging_run_stops_with_message(tmp_path):
     assert "exceeds the Courant limit" in p.stdout
     assert "Fix cdsph/integrate: the run is diverging at step" in p.stdout, p.stdout[-2000:]
     assert "reduce the timestep" in p.stdout
+
+
+REPULSION = """
+units si
+dimension 2
+atom_style sph
+boundary f f p
+atom_modify map array
+region box block -0.05 0.05 -0.05 0.05 -0.5 0.5 units box
+create_box 2 box
+create_atoms 2 single 0.0 0.0 0 units box
+create_atoms 1 single 0.001 {r} 0 units box
+mass 1 0.025
+mass 2 0.03
+fix state all property/atom i_phase ghost yes
+set type 1 i_phase 0
+set type 2 i_phase 3
+set group all sph/rho 1000
+pair_style sph/fluid-lj kernel wendland
+pair_coeff * * 1000 30 0.01 chi 5.0 r0 0.005
+fix integrate all cdsph/integrate
+run 0
+write_dump all custom {out} id type x y fx fy modify sort id format float %.16g
+"""
+
+
+@pytest.mark.parametrize("r", [0.003, 0.0045, 0.006])
+def test_water_wall_repulsion_is_eq18(tmp_path, r):
+    """One water particle near one wall particle, at rest at rho0 (no pressure, no viscosity):
+    the force on it is the paper's Eq. 18, m chi [(r0/r)^12 - (r0/r)^4] along x_ab / r, for
+    r < r0 and zero beyond, and the wall feels the opposite force (momentum conserved)."""
+    out = tmp_path / "f.dump"
+    (tmp_path / "r.in").write_text(REPULSION.format(r=r, out=out))
+    run_lmp(tmp_path / "r.in", tmp_path)
+    fr = io.read_dump(out)[-1]
+    w, b = fr["type"] == 1, fr["type"] == 2
+    dist = np.hypot(0.001, r)
+    q = 0.005 / dist
+    mag = 0.025 * 5.0 * (q ** 12 - q ** 4) / dist if dist < 0.005 else 0.0
+    expect = mag * np.array([0.001, r]) / dist
+    assert np.allclose([fr["fx"][w][0], fr["fy"][w][0]], expect, rtol=1e-12, atol=1e-12)
+    assert np.allclose([fr["fx"][b][0], fr["fy"][b][0]], -expect, rtol=1e-12, atol=1e-12)

@@ -16,7 +16,7 @@ variable        c0 equal 10*sqrt(2*${g}*2*${a})   # 10 x the free-fall speed fro
 variable        h equal ${hfac}*${dx}
 variable        B equal ${c0}^2*${rho0}/7
 variable        m equal ${rho0}*${dx}^2
-variable        cfl index 0.2                     # Courant number on h
+variable        cfl index 0.125                   # Courant number on h (0.2 diverges in the dam break)
 variable        dt equal ${cfl}*${h}/${c0}
 variable        nsteps equal round(${t_end}/${dt})
 variable        L equal 4*${a}

@@ -16,8 +16,8 @@ variable        c0 equal 40.0                     # 10 x sqrt(gH) rounded up: de
 variable        h equal ${hfac}*${dx}             # smoothing length (support 2h)
 variable        B equal ${c0}^2*${rho0}/7
 variable        m equal ${rho0}*${dx}^2           # per unit thickness (2D)
-variable        cfl index 0.2                     # Courant number on h
-variable        dt equal ${cfl}*${h}/${c0}           # Courant number 0.2 on h
+variable        cfl index 0.125                   # Courant number on h (0.2 diverges in the dam break)
+variable        dt equal ${cfl}*${h}/${c0}
 variable        nsteps equal round(${t_end}/${dt})
 
 variable        lo equal -4*${dx}

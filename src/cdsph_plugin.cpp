@@ -1,0 +1,60 @@
+/* ----------------------------------------------------------------------
+   CDSPH for LAMMPS as a plugin: for a LAMMPS 4Feb2025 built with the PLUGIN and SPH packages
+   and shared libraries, without this package compiled in.
+
+     plugin load /path/to/cdsphplugin.so
+
+   Every style of the package is registered here; a new style must be added below too.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+
+#include "version.h"
+
+#include "compute_sph_probe.h"
+#include "fix_cdsph_integrate.h"
+#include "pair_sph_fluid_lj.h"
+
+using namespace LAMMPS_NS;
+
+static Pair *fluid_lj_creator(LAMMPS *lmp)
+{
+  return new PairSPHFluidLJ(lmp);
+}
+
+static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCDSPHIntegrate(lmp, argc, argv);
+}
+
+static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeSPHProbe(lmp, argc, argv);
+}
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  lammpsplugin_t plugin;
+  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  plugin.version = LAMMPS_VERSION;
+  plugin.author = "CDSPH for LAMMPS developers";
+  plugin.handle = handle;
+
+  plugin.style = "pair";
+  plugin.name = "sph/fluid-lj";
+  plugin.info = "CDSPH weakly compressible SPH water (delta-SPH, Adami walls)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &fluid_lj_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "cdsph/integrate";
+  plugin.info = "CDSPH phase-aware velocity-Verlet integrator";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &integrate_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "sph/probe";
+  plugin.info = "CDSPH kernel-weighted pressure/density probe";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &probe_creator;
+  (*register_plugin)(&plugin, lmp);
+}
