@@ -722,7 +722,8 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
 void PairSPHFluidLJ::init_style()
 {
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
-  uniform_type = -1;    // decided at the first compute, after init_one
+  uniform_type = -1;       // decided at the first compute, after init_one
+  wall_list_build = -1;    // Neighbor::init() restarts its build count at every run
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR, "Pair style sph/fluid-lj is faster with newton_pair on");
   neighbor->add_request(this);

@@ -81,7 +81,7 @@ class PairSPHFluidLJ : public Pair {
   double **wvel;       // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
   int commflag;        // which arrays the pack/unpack comm functions move
   int uniform_type;    // >0: every set type pair has the constants of (t,t); 0: not; -1: unknown
-  bigint wall_list_build;     // neighbor->ncalls when wpairs was collected
+  bigint wall_list_build;     // neighbor->ncalls (reset every run) when wpairs was collected
   std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
 
   template <int KERNEL, int DELTA, int UNI, int DIM> void eval();

@@ -338,7 +338,7 @@ create_box 2 box
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 alpha",
      "Illegal pair_coeff sph/fluid-lj alpha command: missing argument"),
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 gamma 7",
-     "Pair coeff sph/fluid-lj: unknown keyword 'gamma', expected alpha, beta or mu"),
+     "Pair coeff sph/fluid-lj: unknown keyword 'gamma', expected alpha, beta, mu, chi or r0"),
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 alpha -1",
      "Pair coeff sph/fluid-lj: alpha must be >= 0, got -1"),
     ("pair_style sph/fluid-lj\npair_coeff * * abc 20 0.01", "Expected floating point parameter instead of 'abc'"),
