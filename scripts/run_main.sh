@@ -15,7 +15,8 @@ for deck in dam_break dam_break_stock; do
     -var dumpevery 1000 -log "$out/log.$deck" -screen none
 done
 "$top/.venv/bin/cdsph" dam-break "$out/dam_break.dat" --stock "$out/dam_break_stock.dat" \
-  -o "$out/dam_break_front.png" | tee "$out/summary.txt"
+  -o "$out/dam_break_front.png" \
+  --final-dump "$out/dam_break.final.dump" "$out/dam_break_stock.final.dump" | tee "$out/summary.txt"
 for deck in dam_break dam_break_stock; do
   "$top/.venv/bin/cdsph" log "$out/log.$deck" | tee -a "$out/summary.txt"
 done

@@ -188,7 +188,7 @@ dimension 2
 atom_style sph
 atom_modify map array
 read_restart {out}/mid.restart
-fix state all property/atom i_phase ghost yes
+include ../cdsph_state.inc
 neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
 fix gravity water gravity 9.81 vector 0 -1 0
@@ -202,7 +202,8 @@ write_dump all custom {out}/b.dump id type x y z vx vy vz c_rho modify sort id f
 @pytest.mark.parametrize("nranks", [1, 2])
 def test_restart_continues_identically(tmp_path, nranks):
     """write_restart mid-run, read_restart and run on: the pair style, its coefficients (incl.
-    XSPH), the timestep, rho, vest and the per-atom phase come back from the restart file, and
+    XSPH), the timestep, rho, vest and the package's per-atom state (lammps-inputs/cdsph_state.inc)
+    come back from the restart file, and
     the final state equals that of the uninterrupted run to round-off (atoms may be re-ordered
     inside sort bins, which changes summation order only)."""
     h = 2 * DX_DAM

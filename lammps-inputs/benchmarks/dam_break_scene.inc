@@ -44,7 +44,10 @@ reset_atoms     id sort yes                       # the same IDs on any number o
 neighbor        $(0.5*v_h) bin
 neigh_modify    every 1 delay 0 check yes
 
-fix             state all property/atom i_phase ghost yes
+include         ../cdsph_state.inc
+set             group all d_wfac 1.0
+set             type 1 d_rho0 ${rho0}
+set             type 2 d_rho0 ${rho0}
 set             type 1 i_phase 0
 set             type 2 i_phase 3
 # hydrostatic start in the column (P = rho0 g (2a - y)), rho0 elsewhere

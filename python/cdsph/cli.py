@@ -21,6 +21,12 @@ def _dam_break(args) -> int:
         stock = io.read_dat(args.stock)
         s = metrics.front_error(stock["time"], stock["front"], a)
         print(f"stock     {args.stock}: RMS {100 * s.rms:.2f}%; shifted {100 * s.rms_shifted:.2f}%")
+    for dump in args.final_dump or []:
+        fr = io.read_dump(dump)[-1]
+        w = fr["type"] == 1
+        x, y = fr["x"][w], fr["y"][w]
+        out = int(((x <= 0) | (x >= 4 * a) | (y <= 0) | (y >= 3 * a)).sum())
+        print(f"{dump}: {int(w.sum())} water particles, {out} outside the tank 4a x 3a")
     if args.output:
         print("wrote", plots.dam_break(ours, a, args.output, stock))
     return 0
@@ -60,6 +66,7 @@ def main(argv=None) -> int:
     d.add_argument("--stock", help="the stock run's .dat")
     d.add_argument("--a", type=float, default=0.146, help="column width a (m)")
     d.add_argument("-o", "--output", help="PNG to write")
+    d.add_argument("--final-dump", nargs="*", help="final dumps: count water outside the tank")
     d.set_defaults(func=_dam_break)
     h = sub.add_parser("hydrostatic", help="settled probe pressures against the exact values")
     h.add_argument("dat")

@@ -145,7 +145,8 @@ def read_dump(path: str | Path) -> list[Frame]:
 
 
 def universe(path: str | Path, extra: list[str] | None = None):
-    """MDAnalysis Universe of a dump (needs x y z columns); ``extra`` columns go to ts.data."""
+    """MDAnalysis Universe of a dump (needs x y z columns); ``extra`` columns go to ts.data.
+    MDAnalysis puts the box origin at 0: its positions are the dump's minus the box's lower bounds."""
     import MDAnalysis as mda
 
     kw = {"format": "LAMMPSDUMP"}

@@ -1,0 +1,10 @@
+# Per-atom state of CDSPH for LAMMPS, shared by every deck (include after create_box).
+# fix property/atom migrates it with the atoms, sends it to ghosts and writes it to restart files;
+# after read_restart, include this file again (same fix ID) to get the values back.
+#   i_phase   0 water, 1 intact rock (IP), 2 discontinuous particle (DP), 3 fixed boundary
+#   i_crack   0 intact, 1 tensile crack, 2 shear crack (fracture state and crack type)
+#   d_rho0    reference density of the particle's material (kg/m3)
+#   d_wfac    strength factor of the particle (Weibull heterogeneity; 1 = nominal)
+#   d2_S      deviatoric stress S_xx S_yy S_zz S_xy S_xz S_yz (Pa)
+# The material is the atom type: pair_coeff sets its properties.
+fix             state all property/atom i_phase i_crack d_rho0 d_wfac d2_S 6 ghost yes
