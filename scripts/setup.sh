@@ -37,7 +37,8 @@ fi
 log "building (ninja)"
 ninja -C build -j"$(nproc)" | grep -v '^\[' || true
 [ -x build/lmp ] || { echo "[setup] build/lmp was not built" >&2; exit 1; }
-build/lmp -h | grep -q "sph/fluid-lj" || { echo "[setup] build/lmp lacks the CDSPH styles" >&2; exit 1; }
+build/lmp -h > build/lmp-styles.txt 2>&1 || true    # (no pipe: grep -q would SIGPIPE lmp)
+grep -q "sph/fluid-lj" build/lmp-styles.txt || { echo "[setup] build/lmp lacks the CDSPH styles" >&2; exit 1; }
 
 # 4. Python environment
 py=python3

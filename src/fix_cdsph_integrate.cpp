@@ -129,6 +129,9 @@ void FixCDSPHIntegrate::setup_pre_force(int /*vflag*/)
     vest[i][1] = v[i][1];
     vest[i][2] = v[i][2];
   }
+  // ghosts were sent before this point (Verlet::setup does borders first): send vest again so
+  // that the setup force call sees the same vest on every rank
+  comm->forward_comm();
 }
 
 /* ---------------------------------------------------------------------- */

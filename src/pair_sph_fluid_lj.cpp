@@ -62,13 +62,15 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   delta = 0.1;
   hydro_flag = 1;
   gptr = nullptr;
+  gravity_mode = 0;
+  gexp[0] = gexp[1] = gexp[2] = 0.0;
   xsph_eps = 0.0;
   noslip = 1;
   rho0 = c0 = B = mu = nullptr;
   typeset = nullptr;
   h = alpha = beta = cut = nullptr;
   ihsq = wfac = gfac = eta2 = avc = avb = musum = dfac = r0sq = nullptr;
-  chi = r0 = nullptr;
+  chi = r0 = chi_set = r0_set = nullptr;
   phase_index = -1;
   nmax = 0;
   pres = nullptr;
@@ -114,6 +116,8 @@ PairSPHFluidLJ::~PairSPHFluidLJ()
     memory->destroy(chi);
     memory->destroy(r0);
     memory->destroy(r0sq);
+    memory->destroy(chi_set);
+    memory->destroy(r0_set);
     memory->destroy(dfac);
   }
 }
@@ -267,7 +271,9 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
 
   // wall-fluid pairs of the neighbour list, collected once per list build; phases that change
   // between builds (EPS, fracture) do so only for rock and DP particles, or force a rebuild
-  if (wall_list_build != neighbor->ncalls) {
+  // rebuilt at every list build: ago is 0 right after any Neighbor::build() (also in
+  // setup_minimal, which rerun calls per snapshot and which resets ncalls)
+  if (neighbor->ago == 0 || wall_list_build != neighbor->ncalls) {
     wall_list_build = neighbor->ncalls;
     wpairs.clear();
     const int inum = list->inum;
@@ -323,15 +329,18 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
 
   // wall state of local walls; the kernel normalisation cancels in the Shepard ratios
   for (int i = 0; i < nlocal; i++) {
-    if (phase[i] != BOUNDARY) continue;
+    if (phase[i] != BOUNDARY) {
+      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;    // sent with the walls' state
+      continue;
+    }
     const int t = type[i];
     const double *s = wsum[i];
     double p = 0.0;
     if (s[0] > 0.0) {
       p = (s[1] + s[2]) / s[0];
-      wvel[i][0] = noslip ? -s[3] / s[0] : 0.0;
-      wvel[i][1] = noslip ? -s[4] / s[0] : 0.0;
-      wvel[i][2] = noslip ? -s[5] / s[0] : 0.0;
+      wvel[i][0] = -s[3] / s[0];
+      wvel[i][1] = -s[4] / s[0];
+      wvel[i][2] = -s[5] / s[0];
     } else
       wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
     if (p < 0.0) p = 0.0;    // walls push, never pull
@@ -374,8 +383,9 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   const double xsph_eps = this->xsph_eps;
 
   const int xs = xsph_eps > 0.0;
+  const int noslip = this->noslip;
   // one set of pair constants for every type pair (the usual case): keep them in registers
-  const int tu = uniform_type;
+  const int tu = UNI ? uniform_type : 0;    // row 0 is zero-filled at allocation
   const double u_cutsq = cutsq[tu][tu], u_ihsq = ihsq[tu][tu], u_gfac = gfac[tu][tu];
   const double u_eta2 = eta2[tu][tu], u_avc = avc[tu][tu], u_avb = avb[tu][tu];
   const double u_musum = musum[tu][tu], u_dfac = dfac[tu][tu], u_wfac = wfac[tu][tu];
@@ -456,14 +466,17 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       double lvx = dvx, lvy = dvy, lvz = dvz;
       double fr = fc;
       if (pi == BOUNDARY || pj == BOUNDARY) {
-        const double *vlj = (pj == BOUNDARY) ? wvel[j] : aj.v;
-        lvx = vli[0] - vlj[0];
-        lvy = vli[1] - vlj[1];
-        lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
+        if (noslip) {
+          const double *vlj = (pj == BOUNDARY) ? wvel[j] : aj.v;
+          lvx = vli[0] - vlj[0];
+          lvy = vli[1] - vlj[1];
+          lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
+        } else
+          lvx = lvy = lvz = 0.0;    // free slip: no viscous stress from walls (Adami et al. 2012)
         // water-wall repulsion (paper Eq. 18): acceleration chi [(r0/r)^12 - (r0/r)^4] x / r^2
         // of the water particle, equal and opposite force on the wall; a safety net for splashes
         // that reach a wall with too few neighbours for the extrapolated wall pressure
-        if (rsq < r0sq[itype][jtype]) {
+        if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
           const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
           const double flj = chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
           fr += flj / ((pi == WATER) ? mj : mi);    // the loop multiplies by m_i m_j
@@ -515,7 +528,8 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
         if (DIM == 3) cj.f[2] -= mimj * fz;
         cj.drho += drho_j;
       }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fc, dx, dy, dz);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fx, mimj * fy, mimj * fz, dx, dy, dz);
     }
     PairAcc &ci = acc[i];
     ci.f[0] += mi * fxi;
@@ -568,15 +582,21 @@ void PairSPHFluidLJ::allocate()
   memory->create(avc, n + 1, n + 1, "pair:avc");
   memory->create(avb, n + 1, n + 1, "pair:avb");
   memory->create(musum, n + 1, n + 1, "pair:musum");
+  memory->create(dfac, n + 1, n + 1, "pair:dfac");
   memory->create(chi, n + 1, n + 1, "pair:chi");
   memory->create(r0, n + 1, n + 1, "pair:r0");
   memory->create(r0sq, n + 1, n + 1, "pair:r0sq");
-  memory->create(dfac, n + 1, n + 1, "pair:dfac");
+  memory->create(chi_set, n + 1, n + 1, "pair:chi_set");
+  memory->create(r0_set, n + 1, n + 1, "pair:r0_set");
+  for (double **t : {h, alpha, beta, cut, cutsq, ihsq, wfac, gfac, eta2, avc, avb, musum, dfac, chi, r0,
+                     r0sq, chi_set, r0_set})
+    for (int i = 0; i <= n; i++)
+      for (int j = 0; j <= n; j++) t[i][j] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
    pair_style sph/fluid-lj [kernel cubic|wendland] [delta D] [hydro yes|no] [xsph eps]
-                           [wall noslip|freeslip]
+                           [gravity fix|none|gx gy gz] [wall noslip|freeslip]
 ------------------------------------------------------------------------- */
 
 void PairSPHFluidLJ::settings(int narg, char **arg)
@@ -586,6 +606,7 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
   hydro_flag = 1;
   xsph_eps = 0.0;
   noslip = 1;
+  gravity_mode = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "kernel") == 0) {
@@ -618,6 +639,22 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
                    "XSPH off), got {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "gravity") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj gravity", error);
+      if (strcmp(arg[iarg + 1], "fix") == 0) {
+        gravity_mode = 0;
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "none") == 0) {
+        gravity_mode = 1;
+        iarg += 2;
+      } else {
+        if (iarg + 4 > narg)
+          utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj gravity (fix, none or gx gy gz)",
+                                  error);
+        for (int k = 0; k < 3; k++) gexp[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+        gravity_mode = 2;
+        iarg += 4;
+      }
     } else if (strcmp(arg[iarg], "wall") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj wall", error);
       if (strcmp(arg[iarg + 1], "noslip") == 0)
@@ -631,7 +668,7 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style sph/fluid-lj: unknown keyword '{}', expected kernel, delta, hydro, "
-                 "xsph or wall",
+                 "xsph, gravity or wall",
                  arg[iarg]);
   }
 }
@@ -680,6 +717,11 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   while (iarg < narg) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/fluid-lj ") + arg[iarg], error);
+    if (strcmp(arg[iarg], "alpha") && strcmp(arg[iarg], "beta") && strcmp(arg[iarg], "mu") &&
+        strcmp(arg[iarg], "chi") && strcmp(arg[iarg], "r0"))
+      error->all(FLERR,
+                 "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
+                 arg[iarg]);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "alpha") == 0)
       alpha_one = val;
@@ -705,8 +747,8 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++) {
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       h[i][j] = h_one;
-      chi[i][j] = chi_one;
-      r0[i][j] = r0_one;
+      chi_set[i][j] = chi_one;
+      r0_set[i][j] = r0_one;
       alpha[i][j] = alpha_one;
       beta[i][j] = beta_one;
       cut[i][j] = SUPPORT * h_one;
@@ -729,15 +771,26 @@ void PairSPHFluidLJ::init_style()
   neighbor->add_request(this);
 
   // gravity for the wall extrapolation and the hydrostatic part of delta-SPH: fix gravity
+  // (fix gravity sets its vector in the constructor when constant, but only in post_force when it
+  // varies: give a time-varying gravity here with 'gravity gx gy gz' or accept a one-step lag)
   gptr = nullptr;
+  std::string gsource = "nothing (g = 0)";
   auto gfix = modify->get_fix_by_style("^gravity");
-  if (gfix.size() > 1 && comm->me == 0)
-    error->warning(FLERR, "Pair style sph/fluid-lj uses the gravity of fix {} and ignores the other {}",
-                   gfix[0]->id, gfix.size() - 1);
-  if (gfix.size() > 0) {
+  if (gravity_mode == 2) {
+    gptr = gexp;
+    gsource = fmt::format("pair_style ({} {} {})", gexp[0], gexp[1], gexp[2]);
+  } else if (gravity_mode == 0 && gfix.size() > 0) {
+    if (gfix.size() > 1 && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style sph/fluid-lj uses the gravity of fix {} and ignores the other {}",
+                     gfix[0]->id, gfix.size() - 1);
     int dim = 0;
     gptr = (double *) gfix[0]->extract("gvec", dim);
+    gsource = std::string("fix ") + gfix[0]->id;
   }
+  if (xsph_eps > 0.0 && modify->get_fix_by_style("^cdsph/integrate$").empty() && comm->me == 0)
+    error->warning(FLERR, "Pair style sph/fluid-lj xsph {} has no effect without fix cdsph/integrate",
+                   xsph_eps);
 
   // Courant limit dt <= 0.15 h / c0 for the water types in use: measured on the dam break with
   // the Wendland kernel and h = 2 dx, 0.2 h/c0 diverges after the impact on the far wall, while
@@ -755,8 +808,7 @@ void PairSPHFluidLJ::init_style()
                    "Courant limit {} h/c0 = {:.6g} s\n",
                    kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
                    xsph_eps, noslip ? "no-slip" : "free-slip",
-                   gptr ? std::string("fix ") + gfix[0]->id : std::string("nothing (g = 0)"), CFL_MAX,
-                   dtmax);
+                   gsource, CFL_MAX, dtmax);
     if (update->dt > dtmax)
       error->warning(FLERR,
                      "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
@@ -793,8 +845,8 @@ double PairSPHFluidLJ::init_one(int i, int j)
   // repulsion defaults: chi = (0.1 c0)^2, the squared velocity scale of a Mach-0.1 flow (paper:
   // "same order of magnitude as the square of particle velocity"); r0 = h/2, the initial spacing
   // for h = 2 dx; chi = 0 switches it off
-  if (chi[i][j] < 0.0) chi[i][j] = 0.01 * cbar * cbar;
-  if (r0[i][j] < 0.0) r0[i][j] = 0.5 * hh;
+  chi[i][j] = (chi_set[i][j] < 0.0) ? 0.01 * cbar * cbar : chi_set[i][j];
+  r0[i][j] = (r0_set[i][j] < 0.0) ? 0.5 * hh : r0_set[i][j];
   chi[j][i] = chi[i][j];
   r0[j][i] = r0[i][j];
   r0sq[i][j] = r0sq[j][i] = (chi[i][j] > 0.0) ? r0[i][j] * r0[i][j] : 0.0;
@@ -806,20 +858,25 @@ double PairSPHFluidLJ::init_one(int i, int j)
 
 void PairSPHFluidLJ::write_restart_settings(FILE *fp)
 {
-  double s[5] = {(double) kernel, delta, (double) hydro_flag, xsph_eps, (double) noslip};
-  fwrite(s, sizeof(double), 5, fp);
+  double s[9] = {(double) kernel, delta,   (double) hydro_flag, xsph_eps, (double) noslip,
+                 (double) gravity_mode, gexp[0], gexp[1], gexp[2]};
+  fwrite(s, sizeof(double), 9, fp);
 }
 
 void PairSPHFluidLJ::read_restart_settings(FILE *fp)
 {
-  double s[5];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 5, fp, nullptr, error);
-  MPI_Bcast(s, 5, MPI_DOUBLE, 0, world);
+  double s[9];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 9, fp, nullptr, error);
+  MPI_Bcast(s, 9, MPI_DOUBLE, 0, world);
   kernel = (int) s[0];
   delta = s[1];
   hydro_flag = (int) s[2];
   xsph_eps = s[3];
   noslip = (int) s[4];
+  gravity_mode = (int) s[5];
+  gexp[0] = s[6];
+  gexp[1] = s[7];
+  gexp[2] = s[8];
 }
 
 void PairSPHFluidLJ::write_restart(FILE *fp)
@@ -834,7 +891,7 @@ void PairSPHFluidLJ::write_restart(FILE *fp)
     for (int j = i; j <= n; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        double p[5] = {h[i][j], alpha[i][j], beta[i][j], chi[i][j], r0[i][j]};
+        double p[5] = {h[i][j], alpha[i][j], beta[i][j], chi_set[i][j], r0_set[i][j]};
         fwrite(p, sizeof(double), 5, fp);
       }
     }
@@ -867,8 +924,8 @@ void PairSPHFluidLJ::read_restart(FILE *fp)
         h[i][j] = p[0];
         alpha[i][j] = p[1];
         beta[i][j] = p[2];
-        chi[i][j] = p[3];
-        r0[i][j] = p[4];
+        chi_set[i][j] = p[3];
+        r0_set[i][j] = p[4];
         cut[i][j] = SUPPORT * p[0];
       }
     }
@@ -942,5 +999,6 @@ void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairSPHFluidLJ::memory_usage()
 {
-  return (double) nmax * 16.0 * sizeof(double);
+  return (double) nmax * (sizeof(PairAtom) + sizeof(PairAcc) + 13.0 * sizeof(double)) +
+      (double) wpairs.capacity() * sizeof(int);
 }

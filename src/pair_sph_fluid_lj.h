@@ -45,7 +45,9 @@ class PairSPHFluidLJ : public Pair {
   int kernel;          // CDSPH::CUBIC or CDSPH::WENDLAND
   double delta;        // delta-SPH coefficient (0 = off)
   int hydro_flag;      // subtract the hydrostatic density difference in the delta term
-  double *gptr;        // gravity acceleration vector of fix gravity (nullptr: none)
+  double *gptr;        // gravity acceleration vector in use (nullptr: none)
+  int gravity_mode;    // 0: from fix gravity, 1: none, 2: given in pair_style
+  double gexp[3];      // gravity given in pair_style
   double xsph_eps;     // XSPH coefficient (0 = off)
   int noslip;          // walls: no-slip (1) or free-slip (0) for the laminar viscosity
 
@@ -55,6 +57,7 @@ class PairSPHFluidLJ : public Pair {
   // per type pair
   double **h, **alpha, **beta, **cut;
   double **chi, **r0;    // water-wall repulsion chi [(r0/r)^12 - (r0/r)^4] x / r^2 (paper Eq. 18)
+  double **chi_set, **r0_set;    // as given by pair_coeff (< 0: default, resolved in init_one)
   // per type pair, derived in init_one for the hot loop
   double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac, **r0sq;
 
