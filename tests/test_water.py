@@ -105,8 +105,8 @@ def test_dam_break_front_below_ritter_bound(dam_runs):
 
 def test_less_pressure_noise_than_stock(dam_runs):
     """Pressure noise: RMS of each particle's pressure minus the kernel-weighted mean of its
-    neighbours (support 4 dx), over rho0 g 2a, at t = 0.15 s mid-surge. Measured 2% (ours, delta-SPH)
-    against 77% (stock, alpha 1): ours must be at least 5 times quieter."""
+    neighbours (support 4 dx), over rho0 g 2a, at t = 0.15 s mid-surge. Measured 4.4% (ours,
+    delta-SPH) against 74% (stock, alpha 0.1) at a/20: ours must be at least 5 times quieter."""
     noise = {}
     for name in ("ours", "stock"):
         fr = dam_runs[f"{name}_0.15"][1]

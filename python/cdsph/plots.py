@@ -67,12 +67,13 @@ def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> P
         ax2 = axes[1]
         rho0, c0, surface = params["rho0"], params["c0"], params["surface"]
         for (frame, lab), c in zip(dumps, ["C0", "C3"]):
-            d = surface - frame["y"]
-            p = reference.tait_pressure(frame["c_rho"], rho0, c0)
+            w = frame["type"] == 1
+            d = surface - frame["y"][w]
+            p = reference.tait_pressure(frame["c_rho"][w], rho0, c0)
             ax2.plot(d, p - reference.hydrostatic_pressure(d, rho0, c0), ".", ms=1.5, color=c,
                      label=lab)
         ax2.set_xlabel("depth (m)")
-        ax2.set_ylabel("P - P_exact (Pa)")
+        ax2.set_ylabel("P - P_exact (Pa), water particles")
         ax2.legend(fontsize=8, markerscale=6)
     fig.tight_layout()
     out = Path(out)
