@@ -145,6 +145,14 @@ namespace CDSPH {
       shape<CUBIC>(q, w, dw);
   }
 
+  inline void shape_q(int kernel, double q, double &w, double &dwq)
+  {
+    if (kernel == WENDLAND)
+      shape_q<WENDLAND>(q, w, dwq);
+    else
+      shape_q<CUBIC>(q, w, dwq);
+  }
+
   // W(r) for smoothing length h in dimension dim
   inline double kernel_w(int kernel, int dim, double r, double h)
   {

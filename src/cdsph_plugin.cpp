@@ -14,12 +14,18 @@
 #include "compute_sph_probe.h"
 #include "fix_cdsph_integrate.h"
 #include "pair_sph_fluid_lj.h"
+#include "pair_sph_rock_damage.h"
 
 using namespace LAMMPS_NS;
 
 static Pair *fluid_lj_creator(LAMMPS *lmp)
 {
   return new PairSPHFluidLJ(lmp);
+}
+
+static Pair *rock_damage_creator(LAMMPS *lmp)
+{
+  return new PairSPHRockDamage(lmp);
 }
 
 static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
@@ -44,6 +50,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/fluid-lj";
   plugin.info = "CDSPH weakly compressible SPH water (delta-SPH, Adami walls)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &fluid_lj_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/rock-damage";
+  plugin.info = "CDSPH SPH rock (elastic core: Jaumann stress, artificial stress)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &rock_damage_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

@@ -3,7 +3,7 @@
 
    Velocity Verlet for SPH particles, by phase (per-atom i_phase):
      water     x, v, rho        (x moved with the XSPH velocity when pair sph/fluid-lj has xsph > 0)
-     rock (IP) x, v, rho
+     rock (IP) x, v, rho and the deviatoric stress S (d2_S, rate d2_dS from the rock pair style)
      DP        x, v             (density frozen, paper Eq. 15)
      boundary  nothing          (x fixed, v = 0; the pair styles set their wall state)
    Like fix sph, vest = v + dt f/m is the velocity estimate used by the pair styles at the next
@@ -33,7 +33,7 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), phase_index(-1), vmax_mode(1), vmax_user(0.0), c0(nullptr),
+    Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0), c0(nullptr),
     check_every(1), fluid(nullptr)
 {
   if (!atom->rho_flag || !atom->vest_flag)
@@ -88,6 +88,10 @@ void FixCDSPHIntegrate::init()
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/integrate", 0);
+  int flag, cols;
+  s_index = atom->find_custom("S", flag, cols);
+  ds_index = atom->find_custom("dS", flag, cols);
+  if (s_index < 0 || ds_index < 0) s_index = ds_index = -1;
   if (domain->deform_vremap)
     error->all(FLERR, "Fix cdsph/integrate does not support fix deform with remap v");
 
@@ -162,6 +166,11 @@ void FixCDSPHIntegrate::initial_integrate(int /*vflag*/)
     }
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
     if (p != DP) rho[i] += dtf * drho[i];
+    if (p == ROCK && s_index >= 0) {
+      double *s = atom->darray[s_index][i];
+      const double *ds = atom->darray[ds_index][i];
+      for (int k = 0; k < 6; k++) s[k] += dtf * ds[k];
+    }
     for (int k = 0; k < 3; k++) {
       vest[i][k] = v[i][k] + 2.0 * dtfm * f[i][k];
       v[i][k] += dtfm * f[i][k];
@@ -198,6 +207,11 @@ void FixCDSPHIntegrate::final_integrate()
     v[i][1] += dtfm * f[i][1];
     v[i][2] += dtfm * f[i][2];
     if (p != DP) rho[i] += dtf * drho[i];
+    if (p == ROCK && s_index >= 0) {
+      double *s = atom->darray[s_index][i];
+      const double *ds = atom->darray[ds_index][i];
+      for (int k = 0; k < 6; k++) s[k] += dtf * ds[k];
+    }
   }
 
   if (check_every && update->ntimestep % check_every == 0) check_state();

@@ -29,6 +29,7 @@ class FixCDSPHIntegrate : public Fix {
  protected:
   double dtv, dtf;
   int phase_index;
+  int s_index, ds_index;    // deviatoric stress and its rate (d2_S, d2_dS), -1 if absent
   int vmax_mode;       // 0 = off, 1 = per-type c0 of the pair style, 2 = user value
   double vmax_user;
   double *c0;          // per-type sound speed from the pair style (vmax_mode 1)

@@ -10,7 +10,8 @@ from cdsph import io
 
 from conftest import BENCH, LMP, ROOT, run_lmp
 
-STYLES = {"pair": ["sph/fluid-lj"], "fix": ["cdsph/integrate"], "compute": ["sph/probe"]}
+STYLES = {"pair": ["sph/fluid-lj", "sph/rock-damage"], "fix": ["cdsph/integrate"],
+          "compute": ["sph/probe"]}
 
 
 def test_lmp_lists_package_styles():

@@ -1,0 +1,150 @@
+"""Rock, elastic core of pair sph/rock-damage: the Jaumann stress rate and continuity against
+exact values for homogeneous motions, momentum conservation, ranks, errors. Fracture, loading and
+the UCS/plate benchmarks are not done yet (issue 3)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cdsph import io
+
+from conftest import ROOT, run_lmp
+
+E, NU, RHO0 = 1.0e9, 0.25, 2500.0
+G = E / (2 * (1 + NU))
+K = E / (3 * (1 - 2 * NU))
+DX = 0.01
+
+BLOCK = """
+units si
+dimension {dim}
+atom_style sph
+boundary f f {zb}
+atom_modify map array
+region box block -0.2 0.2 -0.2 0.2 {zr} units box
+create_box 1 box
+lattice {lat} {dx} origin 0.5 0.5 {oz}
+region blk block -0.12 0.12 -0.12 0.12 {zblk} units box
+create_atoms 1 region blk
+mass 1 {m}
+reset_atoms id sort yes
+include {state}
+set type 1 i_phase 1
+set type 1 sph/rho {rho0}
+set type 1 d_rho0 {rho0}
+{setup}
+pair_style sph/rock-damage kernel wendland artstress {art} 4
+pair_coeff * * {rho0} {E} {nu} {h}
+fix integrate all cdsph/integrate
+compute rho all sph/rho/atom
+variable px equal mass(all)*vcm(all,x)
+variable py equal mass(all)*vcm(all,y)
+thermo_style custom step v_px v_py
+thermo {thermo}
+timestep {dt}
+run {nrun}
+write_dump all custom {out} id x y z vx vy c_rho d2_S[1] d2_S[2] d2_S[3] d2_S[4] d2_dS[1] d2_dS[2] d2_dS[3] d2_dS[4] modify sort id format float %.16g
+"""
+
+
+def block(tmp, setup, nrun=0, dim=2, art=0.0, thermo=1, np_=1, name="b"):
+    d = tmp / name
+    d.mkdir(parents=True, exist_ok=True)
+    deck = BLOCK.format(dim=dim, zb="p" if dim == 2 else "f",
+                        zr="-0.5 0.5" if dim == 2 else "-0.2 0.2",
+                        zblk="INF INF" if dim == 2 else "-0.12 0.12",
+                        lat="sq" if dim == 2 else "sc", oz=0.0 if dim == 2 else 0.5, dx=DX, m=RHO0 * DX ** dim,
+                        state=ROOT / "lammps-inputs" / "cdsph_state.inc", rho0=RHO0, E=E, nu=NU,
+                        h=2 * DX, art=art, setup=setup, thermo=thermo, dt=2e-7, nrun=nrun,
+                        out=d / "out.dump")
+    (d / "in").write_text(deck)
+    run_lmp(d / "in", d, np=np_)
+    fr = io.read_dump(d / "out.dump")[-1]
+    return fr, io.read_log(d / "log.lammps")
+
+
+def interior(fr, dim=2):
+    keep = (np.abs(fr["x"]) < 0.07) & (np.abs(fr["y"]) < 0.07)
+    if dim == 3:
+        keep &= np.abs(fr["z"]) < 0.07
+    assert keep.sum() >= 100    # 14 x 14 (x 14) particles more than 2 supports from the edges
+    return keep
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_uniaxial_strain_rate(tmp_path, dim):
+    """v_x = e x: the Jaumann rate is 2G (e - e/3) for S_xx and -2G e/3 for S_yy, S_zz (plane
+    strain in 2D). Exact for a linear field up to the kernel's lattice quadrature (measured ratio
+    0.9992 for Wendland h = 2 dx, the lattice sum of the kernel gradient), so 1% away from the
+    free edges."""
+    e = 10.0
+    fr, _ = block(tmp_path, f"velocity all ramp vx {-0.12 * e} {0.12 * e} x -0.12 0.12 units box", dim=dim)
+    k = interior(fr, dim)
+    assert np.allclose(fr["d2_dS[1]"][k], 4 * G * e / 3, rtol=0.01)
+    assert np.allclose(fr["d2_dS[2]"][k], -2 * G * e / 3, rtol=0.01)
+    assert np.allclose(fr["d2_dS[3]"][k], -2 * G * e / 3, rtol=0.01)
+    assert np.abs(fr["d2_dS[4]"][k]).max() < 1e-6 * G * e
+
+
+def test_rigid_rotation_rotates_stress(tmp_path):
+    """Rigid rotation omega about z with S = diag(s0, 0, 0): no strain rate, and the Jaumann
+    terms give dS_xy/dt = s0 omega, dS_xx/dt = dS_yy/dt = 0 (the stress turns with the body)."""
+    w, s0 = 20.0, 1.0e6
+    setup = ("variable vx atom -{w}*y\nvariable vy atom {w}*x\nvelocity all set v_vx v_vy 0 units box\n"
+             "set type 1 d2_S[1] {s0}").format(w=w, s0=s0)
+    fr, _ = block(tmp_path, setup)
+    k = interior(fr)
+    assert np.allclose(fr["d2_dS[4]"][k], s0 * w, rtol=0.01)
+    assert np.abs(fr["d2_dS[1]"][k]).max() < 0.01 * s0 * w
+    assert np.abs(fr["d2_dS[2]"][k]).max() < 0.01 * s0 * w
+
+
+def test_momentum_conserved_and_ranks_agree(tmp_path):
+    """Random velocities in a free block, 200 steps with artificial stress on: total momentum stays
+    at its initial value to round-off (pair forces are exactly antisymmetric), and 1 and 2 ranks
+    give the same state to round-off."""
+    setup = "velocity all create 1.0e20 4928459 mom yes rot no dist gaussian loop geom"
+    fr1, lg1 = block(tmp_path, setup, nrun=200, art=0.3, thermo=50, name="np1")
+    fr2, lg2 = block(tmp_path, setup, nrun=200, art=0.3, thermo=50, np_=2, name="np2")
+    p = lg1.thermo("v_px")
+    vscale = np.abs(fr1["vx"]).max() * RHO0 * DX * DX * len(fr1["vx"])
+    assert vscale > 0
+    assert np.abs(p).max() < 1e-12 * vscale
+    for c in ("x", "y", "vx", "vy", "d2_S[1]", "d2_S[4]"):
+        scale = max(np.abs(fr1[c]).max(), 1e-30)
+        assert np.abs(fr1[c] - fr2[c]).max() < 1e-9 * scale, c
+    assert np.abs(fr1["d2_S[1]"]).max() > 0    # stresses did develop
+
+
+BASE = """
+units si
+dimension 2
+atom_style sph
+region box block 0 1 0 1 -0.1 0.1
+create_box 1 box
+"""
+
+
+@pytest.mark.parametrize("cmds,expected", [
+    ("pair_style sph/rock-damage kernel gauss",
+     "Pair style sph/rock-damage kernel: unknown kernel 'gauss', expected 'cubic' or 'wendland'"),
+    ("pair_style sph/rock-damage artstress 0.3",
+     "Illegal pair_style sph/rock-damage artstress (eps n) command: missing argument"),
+    ("pair_style sph/rock-damage artstress 2 4", "artstress: expected epsilon in [0,1] (0 off), got 2"),
+    ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.5 0.01",
+     "Pair coeff sph/rock-damage: Poisson ratio nu must be in (-1, 0.5), got 0.5"),
+    ("pair_style sph/rock-damage\npair_coeff * * 2500 -1e9 0.25 0.01",
+     "Pair coeff sph/rock-damage: Young's modulus E must be > 0 (Pa), got -1e9"),
+    ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.25 0.01 gamma 1",
+     "Pair coeff sph/rock-damage: unknown keyword 'gamma', expected beta1, beta2 or dp"),
+    ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.25",
+     "Illegal pair_coeff sph/rock-damage (I J rho0 E nu h) command: missing argument"),
+    ("fix state all property/atom i_phase ghost yes\npair_style sph/rock-damage\n"
+     "pair_coeff * * 2500 1e9 0.25 0.01\ncreate_atoms 1 single 0.5 0.5 0\nmass * 1\nrun 0",
+     "Pair style sph/rock-damage requires the per-atom array 'S' of 6 columns"),
+])
+def test_bad_rock_input_gives_named_error(tmp_path, cmds, expected):
+    p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
+    assert p.returncode != 0
+    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
