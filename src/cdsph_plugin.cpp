@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "compute_sph_probe.h"
+#include "fix_cdsph_fracture.h"
 #include "fix_cdsph_integrate.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
@@ -31,6 +32,11 @@ static Pair *rock_damage_creator(LAMMPS *lmp)
 static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHIntegrate(lmp, argc, argv);
+}
+
+static Fix *fracture_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCDSPHFracture(lmp, argc, argv);
 }
 
 static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
@@ -61,6 +67,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cdsph/integrate";
   plugin.info = "CDSPH phase-aware velocity-Verlet integrator";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &integrate_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/fracture";
+  plugin.info = "CDSPH fracture switch (Mohr-Coulomb with tension cut-off, Weibull)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fracture_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

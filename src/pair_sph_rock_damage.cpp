@@ -300,14 +300,14 @@ void PairSPHRockDamage::artificial_stress(int /*i*/, const double *s, double p, 
   full3(s, m);
   for (int a = 0; a < 3; a++) m[a][a] -= p;
   double ev[3], evec[3][3];
-  MathEigen::jacobi3(m, ev, evec);    // evec[k] is the k-th eigenvector (row)
+  MathEigen::jacobi3(m, ev, evec);    // eigenvector k is the column evec[.][k]
   double out[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   const double ir2 = 1.0 / (rho * rho);
   for (int k = 0; k < 3; k++) {
     if (ev[k] <= 0.0) continue;
     const double rk = -art_eps * ev[k] * ir2;
     for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) out[a][b] += rk * evec[k][a] * evec[k][b];
+      for (int b = 0; b < 3; b++) out[a][b] += rk * evec[a][k] * evec[b][k];
   }
   r[0] = out[0][0];
   r[1] = out[1][1];

@@ -148,3 +148,96 @@ def test_bad_rock_input_gives_named_error(tmp_path, cmds, expected):
     p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
     assert p.returncode != 0
     assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
+
+
+# ---------------------------------------------------------------------------- fracture switch
+
+FRACTURE = """
+units si
+dimension 2
+atom_style sph
+boundary f f p
+atom_modify map array
+region box block -0.2 0.2 -0.2 0.2 -0.5 0.5 units box
+create_box 1 box
+lattice sq 0.01 origin 0.5 0.5 0
+region blk block -0.1 0.1 -0.1 0.1 INF INF units box
+create_atoms 1 region blk
+mass 1 0.25
+reset_atoms id sort yes
+include {state}
+set type 1 i_phase 1
+set type 1 sph/rho {rho}
+set type 1 d2_S[1] {sxx}
+set type 1 d2_S[2] {syy}
+set type 1 d2_S[3] {szz}
+pair_style sph/rock-damage kernel wendland
+pair_coeff * * 2500 1.0e9 0.25 0.02
+fix frac all cdsph/fracture strength 1 {c} {phi} {t} {extra}
+variable nt equal f_frac[1]
+variable ns equal f_frac[2]
+thermo_style custom step v_nt v_ns
+run 0
+write_dump all custom {out} id i_phase i_crack d_wfac modify sort id format float %.16g
+"""
+
+C, PHI, T = 5.0e6, 30.0, 2.0e6
+UCS = 2 * C * np.cos(np.radians(PHI)) / (1 - np.sin(np.radians(PHI)))
+
+
+def fracture(tmp, name, p, s, extra="", np_=1):
+    """Uniform state: pressure p (tension negative) and deviatoric diag(s)."""
+    d = tmp / name
+    d.mkdir(parents=True, exist_ok=True)
+    rho = 2500.0 * (1 + p / K)
+    (d / "in").write_text(FRACTURE.format(state=ROOT / "lammps-inputs" / "cdsph_state.inc", rho=rho,
+                                          sxx=s[0], syy=s[1], szz=s[2], c=C, phi=PHI, t=T,
+                                          extra=extra, out=d / "f.dump"))
+    run_lmp(d / "in", d, np=np_)
+    lg = io.read_log(d / "log.lammps")
+    return io.read_dump(d / "f.dump")[-1], lg.thermo("v_nt")[-1], lg.thermo("v_ns")[-1]
+
+
+@pytest.mark.parametrize("factor,expect", [(0.99, 0), (1.01, 1)])
+def test_tension_cut_off(tmp_path, factor, expect):
+    """Equal tension T in all directions: every particle cracks in tension just above sigma_t
+    and none just below."""
+    fr, nt, ns = fracture(tmp_path, "t", -factor * T, (0.0, 0.0, 0.0))
+    n = len(fr["id"])
+    assert (nt, ns) == (expect * n, 0)
+    assert np.all(fr["i_crack"] == expect) and np.all(fr["i_phase"] == (2 if expect else 1))
+
+
+@pytest.mark.parametrize("factor,expect", [(0.99, 0), (1.01, 2)])
+def test_mohr_coulomb_uniaxial(tmp_path, factor, expect):
+    """Uniaxial compression s (sigma_yy = -s, others 0): shear cracks exactly when s passes
+    2 c cos(phi) / (1 - sin(phi)) (the Mohr-Coulomb UCS), none below."""
+    s = factor * UCS
+    fr, nt, ns = fracture(tmp_path, "s", s / 3, (s / 3, -2 * s / 3, s / 3))
+    n = len(fr["id"])
+    assert nt == 0 and ns == (n if expect else 0)
+    assert np.all(fr["i_crack"] == expect)
+
+
+def test_switch_off_keeps_rock_intact(tmp_path):
+    fr, nt, ns = fracture(tmp_path, "off", -2 * T, (0.0, 0.0, 0.0), extra="switch off")
+    assert nt == ns == 0 and np.all(fr["i_phase"] == 1)
+
+
+def test_weibull_draws(tmp_path):
+    """Weibull strength factors: mean 1 and the coefficient of variation of shape m = 20
+    (sqrt(G(1+2/m)/G(1+1/m)^2 - 1) = 0.0634) within sampling error of 441 draws (3 sigma), and the
+    same factor for the same atom on 1 and 2 ranks; the weakest particles crack first."""
+    from math import gamma
+    m = 20.0
+    f1, _, _ = fracture(tmp_path, "w1", 0.0, (0.0, 0.0, 0.0), extra=f"weibull {m} 8123")
+    f2, _, _ = fracture(tmp_path, "w2", 0.0, (0.0, 0.0, 0.0), extra=f"weibull {m} 8123", np_=2)
+    w = f1["d_wfac"]
+    cv = np.sqrt(gamma(1 + 2 / m) / gamma(1 + 1 / m) ** 2 - 1)
+    n = len(w)
+    assert abs(w.mean() - 1) < 3 * cv / np.sqrt(n)
+    assert abs(w.std() / cv - 1) < 3 * np.sqrt(0.5 / n) + 0.05
+    assert np.array_equal(f1["d_wfac"], f2["d_wfac"])
+    ft, nt, _ = fracture(tmp_path, "w3", -T, (0.0, 0.0, 0.0), extra=f"weibull {m} 8123")
+    cracked = ft["i_crack"] == 1
+    assert 0 < nt < n and np.all(ft["d_wfac"][cracked] <= 1.0)
