@@ -14,6 +14,7 @@
 #include "compute_sph_probe.h"
 #include "fix_cdsph_fracture.h"
 #include "fix_cdsph_integrate.h"
+#include "fix_cdsph_load.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
 
@@ -37,6 +38,11 @@ static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fracture_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHFracture(lmp, argc, argv);
+}
+
+static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCDSPHLoad(lmp, argc, argv);
 }
 
 static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
@@ -72,6 +78,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cdsph/fracture";
   plugin.info = "CDSPH fracture switch (Mohr-Coulomb with tension cut-off, Weibull)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fracture_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/load";
+  plugin.info = "CDSPH boundary loading (prescribed velocity, servo to a target stress)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &load_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

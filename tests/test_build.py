@@ -10,7 +10,8 @@ from cdsph import io
 
 from conftest import BENCH, LMP, ROOT, run_lmp
 
-STYLES = {"pair": ["sph/fluid-lj", "sph/rock-damage"], "fix": ["cdsph/integrate"],
+STYLES = {"pair": ["sph/fluid-lj", "sph/rock-damage"],
+          "fix": ["cdsph/integrate", "cdsph/fracture", "cdsph/load"],
           "compute": ["sph/probe"]}
 
 

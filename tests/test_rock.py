@@ -241,3 +241,59 @@ def test_weibull_draws(tmp_path):
     ft, nt, _ = fracture(tmp_path, "w3", -T, (0.0, 0.0, 0.0), extra=f"weibull {m} 8123")
     cracked = ft["i_crack"] == 1
     assert 0 < nt < n and np.all(ft["d_wfac"][cracked] <= 1.0)
+
+
+# ---------------------------------------------------------------------------- loading, UCS deck
+
+@pytest.fixture(scope="module")
+def ucs_elastic(tmp_path_factory):
+    d = tmp_path_factory.mktemp("ucs")
+    run_lmp(ROOT / "lammps-inputs" / "benchmarks" / "ucs_homogeneous.in", d,
+            {"t_end": 0.0015, "out": d / "ucs"})
+    return io.read_dat(d / "ucs.dat"), io.read_log(d / "log.lammps")
+
+
+def test_ucs_initial_slope_is_plane_strain_modulus(ucs_elastic):
+    """Platens at 0.5 m/s on the 76.2 x 152.4 mm sample: the slope of platen stress against strain
+    over strain 0.001-0.004 (after the first stress waves have crossed the sample) is the
+    plane-strain modulus with free sides, E/(1 - nu^2) = 6.51 GPa. Measured -4% at dx = 2 mm and -2%
+    at 1 mm (first order in dx, -var dx 0.001 -var t_end 0.001): the
+    free sides' outer particles have truncated kernels and are softer; 6% is the bound."""
+    tab, _ = ucs_elastic
+    e, s = tab["strain"], tab["stress"]
+    w = (e > 0.001) & (e < 0.004)
+    assert w.sum() > 10
+    slope = np.polyfit(e[w], s[w], 1)[0]
+    ref = 6.0e9 / (1 - 0.28 ** 2)
+    assert abs(tab.header_value("E/(1-nu^2)") / ref - 1) < 1e-5
+    assert abs(slope / ref - 1) < 0.06, slope / ref
+    assert np.all(tab["cracks_tensile"] == 0) and np.all(tab["cracks_shear"] == 0)    # elastic
+
+
+def test_crack_counts_never_decrease(ucs_elastic):
+    tab, _ = ucs_elastic
+    for c in ("cracks_tensile", "cracks_shear"):
+        assert np.all(np.diff(tab[c]) >= 0)
+
+
+@pytest.mark.parametrize("cmds,expected", [
+    ("fix l all cdsph/load push 1", "Fix cdsph/load: expected 'velocity' or 'servo', got 'push'"),
+    ("fix l all cdsph/load velocity 0 -1 0 area 0.1",
+     "Fix cdsph/load velocity needs 'normal x|y|z +|-' to report the face's stress"),
+    ("fix l all cdsph/load velocity 0 -1 0 normal y + ", "Fix cdsph/load needs 'area A'"),
+    ("fix l all cdsph/load servo w + target 1e6 gain 1 vmax 1 area 1",
+     "Fix cdsph/load: expected direction x, y or z, got 'w'"),
+    ("fix l all cdsph/load servo y + target 1e6 area 1",
+     "Fix cdsph/load servo needs 'target', 'gain' and 'vmax' (all > 0)"),
+    ("fix f all cdsph/fracture weibull 20 5", "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'"),
+    ("fix f all cdsph/fracture strength 1 5e6 95 1e6",
+     "Fix cdsph/fracture strength: friction angle must be in [0, 90) degrees, got 95"),
+    ("fix f all cdsph/fracture strength 1 5e6 30 1e6 weibull 0 5",
+     "Fix cdsph/fracture weibull: shape m must be > 0, got 0"),
+    ("fix f all cdsph/fracture strength 1 5e6 30 1e6 smear 1",
+     "Fix cdsph/fracture: unknown keyword 'smear', expected strength, weibull, switch or every"),
+])
+def test_bad_loading_and_fracture_input(tmp_path, cmds, expected):
+    p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
+    assert p.returncode != 0
+    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]

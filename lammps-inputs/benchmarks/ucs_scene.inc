@@ -1,0 +1,54 @@
+# Shared scene of the uniaxial compression decks (ucs_homogeneous.in, ucs_intact.in): the paper's
+# 76.2 x 152.4 mm sample (Sec. 3.1, Table 1 rock matrix), 2D plane strain, between two platens of
+# three rows of the same rock at its ends: the bottom one held, the top one driven down at
+# v_load (0.5 m/s, the paper's loading rate, taken as the platens' relative speed). Free sides.
+# Expects dx, t_end, out, hfac, kernel to be set; the including deck adds the fracture fix.
+units           si
+dimension       2
+atom_style      sph
+boundary        f f p
+atom_modify     map array
+newton          on
+
+variable        W equal 0.0762
+variable        H equal 0.1524
+variable        rho0 equal 2650.0
+variable        E equal 6.0e9
+variable        nu equal 0.28
+variable        c equal 50.0e6                    # Table 1 cohesion (Pa)
+variable        phi equal 45.0                    # Table 1 friction angle (deg)
+variable        sigt equal 23.0e6                 # Table 1 tensile strength (Pa)
+variable        v_load equal 0.5
+variable        h equal ${hfac}*${dx}
+variable        cp equal sqrt((${E}/(3*(1-2*${nu}))+4/3*${E}/(2*(1+${nu})))/${rho0})
+variable        dt equal 0.25*${h}/${cp}
+variable        nsteps equal round(${t_end}/${dt})
+variable        m equal ${rho0}*${dx}^2
+variable        pt equal 3*${dx}                  # platen thickness
+
+region          box block $(-v_W) $(2*v_W) $(-v_pt-v_H*0.1) $(v_H+v_pt+v_H*0.1) -0.5 0.5 units box
+create_box      1 box
+lattice         sq ${dx} origin 0.5 0.5 0.0
+region          all block 0 ${W} -${pt} $(v_H+v_pt) INF INF units box
+create_atoms    1 region all
+mass            1 ${m}
+reset_atoms     id sort yes
+region          bot block INF INF INF 0 INF INF units box
+region          top block INF INF ${H} INF INF INF units box
+group           bot region bot
+group           top region top
+group           sample subtract all bot top
+neighbor        $(0.3*v_h) bin
+neigh_modify    every 1 delay 0 check yes
+
+include         ../cdsph_state.inc
+set             type 1 i_phase 1
+set             type 1 sph/rho ${rho0}
+set             type 1 d_rho0 ${rho0}
+set             type 1 d_wfac 1.0
+
+pair_style      sph/rock-damage kernel ${kernel} artstress 0.3 4
+pair_coeff      * * ${rho0} ${E} ${nu} ${h} beta1 1 beta2 2 dp ${dx}
+fix             integrate all cdsph/integrate
+fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${W}
+fix             ltop top cdsph/load velocity 0 -${v_load} 0 normal y + area ${W}

@@ -1,0 +1,200 @@
+/* ----------------------------------------------------------------------
+   CDSPH for LAMMPS: fix cdsph/load
+
+   fix ID group cdsph/load velocity vx vy vz normal x|y|z +|- area A
+   fix ID group cdsph/load servo x|y|z +|- target sigma gain G vmax V area A [tol f] [hold N]
+
+   The particles of the group are boundary particles of a sample (for example a platen of rock
+   particles): after the pair forces are computed, their total force is the reaction of the sample
+   on the face; it is reported as a normal stress (compression positive) = sign * F_dir / area,
+   where sign is the face's outward normal along dir. Then their force is zeroed and their velocity
+   set: the prescribed one (velocity), or along dir the servo velocity
+   v = -sign * clamp(G (sigma_target - sigma) / sigma_target, -V, V)
+   that pushes the face inwards while the stress is below target. In servo mode, once the stress is
+   within tol (default 0.01) of the target for N consecutive steps (hold, default 100), the face
+   stops and stays. Global scalar: the stress; vector: stress, travel along dir, velocity along dir.
+------------------------------------------------------------------------- */
+
+#include "fix_cdsph_load.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static int parse_dir(const char *s)
+{
+  if (strcmp(s, "x") == 0) return 0;
+  if (strcmp(s, "y") == 0) return 1;
+  if (strcmp(s, "z") == 0) return 2;
+  return -1;
+}
+
+FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), mode(0), dir(-1), sign(1.0), target(0.0), gain(0.0), vmax(0.0), tol(0.01),
+    hold(100), held(0), stopped(0), area(0.0), stress(0.0), disp(0.0), vnow(0.0)
+{
+  vel[0] = vel[1] = vel[2] = 0.0;
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix cdsph/load (velocity or servo)", error);
+  int iarg;
+  auto parse_face = [&](int at) {
+    if (at + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load (direction and +/-)", error);
+    dir = parse_dir(arg[at]);
+    if (dir < 0)
+      error->all(FLERR, "Fix cdsph/load: expected direction x, y or z, got '{}'", arg[at]);
+    if (strcmp(arg[at + 1], "+") == 0)
+      sign = 1.0;
+    else if (strcmp(arg[at + 1], "-") == 0)
+      sign = -1.0;
+    else
+      error->all(FLERR, "Fix cdsph/load: expected the face's outward normal sign + or -, got '{}'",
+                 arg[at + 1]);
+  };
+  if (strcmp(arg[3], "velocity") == 0) {
+    if (narg < 7) utils::missing_cmd_args(FLERR, "fix cdsph/load velocity (vx vy vz)", error);
+    for (int k = 0; k < 3; k++) vel[k] = utils::numeric(FLERR, arg[4 + k], false, lmp);
+    mode = 0;
+    iarg = 7;
+  } else if (strcmp(arg[3], "servo") == 0) {
+    parse_face(4);
+    mode = 1;
+    iarg = 6;
+  } else
+    error->all(FLERR, "Fix cdsph/load: expected 'velocity' or 'servo', got '{}'", arg[3]);
+
+  while (iarg < narg) {
+    const char *kw = arg[iarg];
+    if (strcmp(kw, "normal") == 0) {
+      parse_face(iarg + 1);
+      iarg += 3;
+      continue;
+    }
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
+    if (strcmp(kw, "target") && strcmp(kw, "gain") && strcmp(kw, "vmax") && strcmp(kw, "area") &&
+        strcmp(kw, "tol") && strcmp(kw, "hold"))
+      error->all(FLERR,
+                 "Fix cdsph/load: unknown keyword '{}', expected normal, target, gain, vmax, area, "
+                 "tol or hold",
+                 kw);
+    if (strcmp(kw, "hold") == 0) {
+      hold = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (hold < 1) error->all(FLERR, "Fix cdsph/load hold: expected steps >= 1, got {}", arg[iarg + 1]);
+    } else {
+      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (val <= 0.0) error->all(FLERR, "Fix cdsph/load {}: expected a value > 0, got {}", kw, arg[iarg + 1]);
+      if (strcmp(kw, "target") == 0) target = val;
+      else if (strcmp(kw, "gain") == 0) gain = val;
+      else if (strcmp(kw, "vmax") == 0) vmax = val;
+      else if (strcmp(kw, "area") == 0) area = val;
+      else tol = val;
+    }
+    iarg += 2;
+  }
+  if (dir < 0)
+    error->all(FLERR, "Fix cdsph/load velocity needs 'normal x|y|z +|-' to report the face's stress");
+  if (area <= 0.0)
+    error->all(FLERR, "Fix cdsph/load needs 'area A' (m^2 in 3D, m per unit thickness in 2D)");
+  if (mode == 1 && (target <= 0.0 || gain <= 0.0 || vmax <= 0.0))
+    error->all(FLERR, "Fix cdsph/load servo needs 'target', 'gain' and 'vmax' (all > 0)");
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  restart_global = 1;
+}
+
+int FixCDSPHLoad::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixCDSPHLoad::init()
+{
+  if (!atom->vest_flag) error->all(FLERR, "Fix cdsph/load requires atom_style sph");
+}
+
+void FixCDSPHLoad::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+void FixCDSPHLoad::post_force(int /*vflag*/)
+{
+  double **f = atom->f;
+  double **v = atom->v;
+  double **vest = atom->vest;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  double fsum = 0.0;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) fsum += f[i][dir];
+  double fall;
+  MPI_Allreduce(&fsum, &fall, 1, MPI_DOUBLE, MPI_SUM, world);
+  stress = sign * fall / area;    // the sample pushes the face outwards when compressed
+
+  double vset[3] = {vel[0], vel[1], vel[2]};
+  if (mode == 1) {
+    vset[0] = vset[1] = vset[2] = 0.0;
+    if (!stopped) {
+      double u = gain * (target - stress) / target;
+      u = (u > vmax) ? vmax : ((u < -vmax) ? -vmax : u);
+      vset[dir] = -sign * u;
+      if (fabs(stress - target) <= tol * target) {
+        if (++held >= hold) stopped = 1;
+      } else
+        held = 0;
+    }
+  }
+  vnow = vset[dir];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      f[i][k] = 0.0;
+      v[i][k] = vset[k];
+      vest[i][k] = vset[k];
+    }
+  }
+  if (update->setupflag == 0) disp += vnow * update->dt;
+}
+
+double FixCDSPHLoad::compute_scalar()
+{
+  return stress;
+}
+
+double FixCDSPHLoad::compute_vector(int n)
+{
+  if (n == 0) return stress;
+  if (n == 1) return disp;
+  return vnow;
+}
+
+void FixCDSPHLoad::write_restart(FILE *fp)
+{
+  double list[4] = {disp, (double) held, (double) stopped, stress};
+  int size = 4 * sizeof(double);
+  if (comm->me == 0) {
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 4, fp);
+  }
+}
+
+void FixCDSPHLoad::restart(char *buf)
+{
+  auto list = (double *) buf;
+  disp = list[0];
+  held = (int) list[1];
+  stopped = (int) list[2];
+  stress = list[3];
+}

@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CDSPH for LAMMPS: boundary loading (platens, servo-controlled boundaries)
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(cdsph/load,FixCDSPHLoad);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CDSPH_LOAD_H
+#define LMP_FIX_CDSPH_LOAD_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixCDSPHLoad : public Fix {
+ public:
+  FixCDSPHLoad(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  int mode;              // 0 velocity, 1 servo
+  double vel[3];         // prescribed velocity (velocity mode)
+  int dir;               // servo / reported normal direction (0, 1, 2)
+  double sign;           // outward normal of the loaded face along dir (+1 or -1)
+  double target, gain, vmax, tol;
+  int hold, held, stopped;
+  double area;
+  double stress;         // normal reaction stress on the group, compression positive (Pa)
+  double disp;           // travel of the group along dir since the fix was defined (m)
+  double vnow;           // current velocity along dir
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
