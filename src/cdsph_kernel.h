@@ -18,10 +18,15 @@
 #include "atom.h"
 #include "error.h"
 #include "math_const.h"
+#include "utils.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <initializer_list>
+#include <mpi.h>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 namespace CDSPH {
@@ -185,6 +190,36 @@ namespace CDSPH {
       error->all(FLERR, "{} requires per-atom '{}' on ghost atoms: use 'ghost yes' in fix property/atom",
                  who, name);
     return idx;
+  }
+
+  // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values
+  inline void write_pair_values(FILE *fp, int n, int **setflag, std::initializer_list<double **> arrays)
+  {
+    std::vector<double> buf;
+    for (int i = 1; i <= n; i++)
+      for (int j = i; j <= n; j++) {
+        fwrite(&setflag[i][j], sizeof(int), 1, fp);
+        if (!setflag[i][j]) continue;
+        buf.clear();
+        for (auto a : arrays) buf.push_back(a[i][j]);
+        fwrite(buf.data(), sizeof(double), buf.size(), fp);
+      }
+  }
+
+  inline void read_pair_values(FILE *fp, int n, int **setflag, std::initializer_list<double **> arrays,
+                               int me, MPI_Comm world, Error *error)
+  {
+    std::vector<double> buf(arrays.size());
+    for (int i = 1; i <= n; i++)
+      for (int j = i; j <= n; j++) {
+        if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+        if (!setflag[i][j]) continue;
+        if (me == 0) utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
+        MPI_Bcast(buf.data(), (int) buf.size(), MPI_DOUBLE, 0, world);
+        int k = 0;
+        for (auto a : arrays) a[i][j] = buf[k++];
+      }
   }
 
 }    // namespace CDSPH

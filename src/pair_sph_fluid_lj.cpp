@@ -887,14 +887,7 @@ void PairSPHFluidLJ::write_restart(FILE *fp)
     double t[5] = {(double) typeset[i], rho0[i], c0[i], B[i], mu[i]};
     fwrite(t, sizeof(double), 5, fp);
   }
-  for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        double p[5] = {h[i][j], alpha[i][j], beta[i][j], chi_set[i][j], r0_set[i][j]};
-        fwrite(p, sizeof(double), 5, fp);
-      }
-    }
+  write_pair_values(fp, n, setflag, {h, alpha, beta, chi_set, r0_set});
 }
 
 void PairSPHFluidLJ::read_restart(FILE *fp)
@@ -913,22 +906,10 @@ void PairSPHFluidLJ::read_restart(FILE *fp)
     B[i] = t[3];
     mu[i] = t[4];
   }
+  read_pair_values(fp, n, setflag, {h, alpha, beta, chi_set, r0_set}, me, world, error);
   for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        double p[5];
-        if (me == 0) utils::sfread(FLERR, p, sizeof(double), 5, fp, nullptr, error);
-        MPI_Bcast(p, 5, MPI_DOUBLE, 0, world);
-        h[i][j] = p[0];
-        alpha[i][j] = p[1];
-        beta[i][j] = p[2];
-        chi_set[i][j] = p[3];
-        r0_set[i][j] = p[4];
-        cut[i][j] = SUPPORT * p[0];
-      }
-    }
+    for (int j = i; j <= n; j++)
+      if (setflag[i][j]) cut[i][j] = SUPPORT * h[i][j];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -135,38 +135,46 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  // every rock-rock pair within the cutoff, with grad_a W_ab = d * F (F = (dW/dr)/r < 0)
+  auto rock_pairs = [&](auto &&body) {
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (phase[i] != ROCK) continue;
+      const int itype = type[i];
+      const double mi = rmass ? rmass[i] : mass[itype];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (phase[j] != ROCK) continue;
+        const int jtype = type[j];
+        const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+        const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (rsq >= cutsq[itype][jtype]) continue;
+        const double hij = h[itype][jtype];
+        double w, dwq;
+        shape_q(kernel, sqrt(rsq) / hij, w, dwq);
+        const double F = sigma / pow(hij, dim + 2) * dwq;
+        const double mj = rmass ? rmass[j] : mass[jtype];
+        body(i, j, itype, jtype, mi, mj, d, rsq, hij, w, F);
+      }
+    }
+  };
+
   // pass 1: velocity gradient
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < 9; k++) gradv[i][k] = 0.0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    if (phase[i] != ROCK) continue;
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (phase[j] != ROCK) continue;
-      const int jtype = type[j];
-      double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double hij = h[itype][jtype];
-      double w, dwq;
-      shape_q(kernel, sqrt(rsq) / hij, w, dwq);
-      const double F = sigma / pow(hij, dim + 2) * dwq;
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-      const double vi = mj / rho[j], vj = mi / rho[i];
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) {
-          const double t = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad_a W)^b
-          gradv[i][3 * a + b] += vi * t;
-          if (newton_pair || j < nlocal) gradv[j][3 * a + b] += vj * t;
-        }
-    }
-  }
+  rock_pairs([&](int i, int j, int, int, double mi, double mj, const double *d, double, double,
+                 double, double F) {
+    const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+    const double vi = mj / rho[j], vj = mi / rho[i];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) {
+        const double t = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad_a W)^b
+        gradv[i][3 * a + b] += vi * t;
+        if (newton_pair || j < nlocal) gradv[j][3 * a + b] += vj * t;
+      }
+  });
   if (newton_pair) {
     commflag = COMM_GRADV;
     comm->reverse_comm(this, 9);
@@ -214,78 +222,56 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   }
 
   // pass 2: momentum and continuity
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    if (phase[i] != ROCK) continue;
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const double pi = K[itype] * (rho[i] / rho0[itype] - 1.0);
-    const double ir2i = 1.0 / (rho[i] * rho[i]);
-    double si[3][3];
+  rock_pairs([&](int i, int j, int itype, int jtype, double mi, double mj, const double *d,
+                 double rsq, double hij, double w, double F) {
+    double si[3][3], sj[3][3], ra[3][3], rb[3][3];
     full3(S[i], si);
-    for (int a = 0; a < 3; a++) si[a][a] -= pi;    // sigma_a
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (phase[j] != ROCK) continue;
-      const int jtype = type[j];
-      double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double hij = h[itype][jtype];
-      double w, dwq;
-      shape_q(kernel, sqrt(rsq) / hij, w, dwq);
-      const double F = sigma / pow(hij, dim + 2) * dwq;
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      const double pj = K[jtype] * (rho[j] / rho0[jtype] - 1.0);
-      const double ir2j = 1.0 / (rho[j] * rho[j]);
-      double sj[3][3];
-      full3(S[j], sj);
-      for (int a = 0; a < 3; a++) sj[a][a] -= pj;
-      const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double vdotr = dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2];
-      double pv = 0.0;
-      if (vdotr < 0.0) {
-        const double muab = hij * vdotr / (rsq + 0.01 * hij * hij);
-        const double cbar = 0.5 * (cp[itype] + cp[jtype]);
-        pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
-            (0.5 * (rho[i] + rho[j]));
-      }
-      // artificial stress factor f^n with f = W(r)/W(dp)
-      double fn = 0.0;
-      if (art_eps > 0.0) {
-        double wd, dwd;
-        shape_q(kernel, dp[itype][jtype] / hij, wd, dwd);
-        if (wd > 0.0) fn = pow(w / wd, art_n);
-      }
-      double rsum[3][3], ra[3][3], rb[3][3];
-      full3(rart[i], ra);
-      full3(rart[j], rb);
-      double fv[3] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < 3; a++) {
-        for (int b = 0; b < 3; b++) {
-          rsum[a][b] = si[a][b] * ir2i + sj[a][b] * ir2j + (ra[a][b] + rb[a][b]) * fn;
-          if (a == b) rsum[a][b] -= pv;
-          fv[a] += rsum[a][b] * d[b] * F;
-        }
-      }
-      const double mimj = mi * mj;
-      f[i][0] += mimj * fv[0];
-      f[i][1] += mimj * fv[1];
-      f[i][2] += mimj * fv[2];
-      drho[i] += mj * vdotr * F;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= mimj * fv[0];
-        f[j][1] -= mimj * fv[1];
-        f[j][2] -= mimj * fv[2];
-        drho[j] += mi * vdotr * F;
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fv[0], mimj * fv[1], mimj * fv[2],
-                     d[0], d[1], d[2]);
+    full3(S[j], sj);
+    full3(rart[i], ra);
+    full3(rart[j], rb);
+    const double pi = K[itype] * (rho[i] / rho0[itype] - 1.0);
+    const double pj = K[jtype] * (rho[j] / rho0[jtype] - 1.0);
+    const double ir2i = 1.0 / (rho[i] * rho[i]);
+    const double ir2j = 1.0 / (rho[j] * rho[j]);
+    const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+    const double vdotr = dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2];
+    double pv = 0.0;
+    if (vdotr < 0.0) {
+      const double muab = hij * vdotr / (rsq + 0.01 * hij * hij);
+      const double cbar = 0.5 * (cp[itype] + cp[jtype]);
+      pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
+          (0.5 * (rho[i] + rho[j]));
     }
-  }
+    // artificial stress factor f^n with f = W(r)/W(dp)
+    double fn = 0.0;
+    if (art_eps > 0.0) {
+      double wd, dwd;
+      shape_q(kernel, dp[itype][jtype] / hij, wd, dwd);
+      if (wd > 0.0) fn = pow(w / wd, art_n);
+    }
+    double fv[3] = {0.0, 0.0, 0.0};
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) {
+        // sigma/rho^2 of both (sigma = -P I + S), artificial stress, artificial viscosity
+        double t = (si[a][b] * ir2i + sj[a][b] * ir2j) + (ra[a][b] + rb[a][b]) * fn;
+        if (a == b) t -= pi * ir2i + pj * ir2j + pv;
+        fv[a] += t * d[b] * F;
+      }
+    const double mimj = mi * mj;
+    f[i][0] += mimj * fv[0];
+    f[i][1] += mimj * fv[1];
+    f[i][2] += mimj * fv[2];
+    drho[i] += mj * vdotr * F;
+    if (newton_pair || j < nlocal) {
+      f[j][0] -= mimj * fv[0];
+      f[j][1] -= mimj * fv[1];
+      f[j][2] -= mimj * fv[2];
+      drho[j] += mi * vdotr * F;
+    }
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fv[0], mimj * fv[1], mimj * fv[2],
+                   d[0], d[1], d[2]);
+  });
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -526,14 +512,7 @@ void PairSPHRockDamage::write_restart(FILE *fp)
     double t[3] = {rho0[i], E[i], nu[i]};
     fwrite(t, sizeof(double), 3, fp);
   }
-  for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        double p[4] = {h[i][j], beta1[i][j], beta2[i][j], dp[i][j]};
-        fwrite(p, sizeof(double), 4, fp);
-      }
-    }
+  write_pair_values(fp, n, setflag, {h, beta1, beta2, dp});
 }
 
 void PairSPHRockDamage::read_restart(FILE *fp)
@@ -555,21 +534,10 @@ void PairSPHRockDamage::read_restart(FILE *fp)
       cp[i] = sqrt((K[i] + 4.0 * G[i] / 3.0) / rho0[i]);
     }
   }
+  read_pair_values(fp, n, setflag, {h, beta1, beta2, dp}, me, world, error);
   for (int i = 1; i <= n; i++)
-    for (int j = i; j <= n; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        double p[4];
-        if (me == 0) utils::sfread(FLERR, p, sizeof(double), 4, fp, nullptr, error);
-        MPI_Bcast(p, 4, MPI_DOUBLE, 0, world);
-        h[i][j] = p[0];
-        beta1[i][j] = p[1];
-        beta2[i][j] = p[2];
-        dp[i][j] = p[3];
-        cut[i][j] = SUPPORT * p[0];
-      }
-    }
+    for (int j = i; j <= n; j++)
+      if (setflag[i][j]) cut[i][j] = SUPPORT * h[i][j];
 }
 
 void *PairSPHRockDamage::extract(const char *str, int &dim)

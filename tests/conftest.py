@@ -49,6 +49,10 @@ def run_lmp(deck, workdir, vars=None, np=1, check=True, stdin=None, cwd=None, ti
     return p
 
 
-@pytest.fixture
-def lmp():
-    return run_lmp
+def assert_lammps_error(workdir, commands, expected):
+    """Run LAMMPS on ``commands`` (stdin) and check that it stops with an ERROR containing
+    ``expected``."""
+    p = run_lmp(None, workdir, stdin=commands + "\n", check=False)
+    assert p.returncode != 0
+    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
+    return p

@@ -9,7 +9,7 @@ import pytest
 
 from cdsph import io
 
-from conftest import ROOT, run_lmp
+from conftest import ROOT, assert_lammps_error, run_lmp
 
 E, NU, RHO0 = 1.0e9, 0.25, 2500.0
 G = E / (2 * (1 + NU))
@@ -145,9 +145,7 @@ create_box 1 box
      "Pair style sph/rock-damage requires the per-atom array 'S' of 6 columns"),
 ])
 def test_bad_rock_input_gives_named_error(tmp_path, cmds, expected):
-    p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
-    assert p.returncode != 0
-    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
+    assert_lammps_error(tmp_path, BASE + cmds, expected)
 
 
 # ---------------------------------------------------------------------------- fracture switch
@@ -294,6 +292,64 @@ def test_crack_counts_never_decrease(ucs_elastic):
      "Fix cdsph/fracture: unknown keyword 'smear', expected strength, weibull, switch or every"),
 ])
 def test_bad_loading_and_fracture_input(tmp_path, cmds, expected):
-    p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
-    assert p.returncode != 0
-    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
+    assert_lammps_error(tmp_path, BASE + cmds, expected)
+
+
+RESTART_A = """
+variable dx index 0.004
+variable t_end index 1.0
+variable out index {out}/a
+variable hfac index 1.2
+variable kernel index cubic
+variable label string restart
+include ucs_scene.inc
+fix frac sample cdsph/fracture strength 1 ${{c}} ${{phi}} ${{sigt}} weibull 20 77
+timestep ${{dt}}
+run 400
+write_restart {out}/mid.restart
+run 400
+write_dump all custom {out}/a.dump id x y vx vy d2_S[1] d2_S[2] d2_S[4] modify sort id format float %.16g
+"""
+
+RESTART_B = """
+units si
+dimension 2
+atom_style sph
+atom_modify map array
+read_restart {out}/mid.restart
+include ../cdsph_state.inc
+neighbor {skin} bin
+neigh_modify every 1 delay 0 check yes
+fix integrate all cdsph/integrate
+fix lbot bot cdsph/load velocity 0 0 0 normal y - area 0.0762
+fix ltop top cdsph/load velocity 0 -0.5 0 normal y + area 0.0762
+fix frac sample cdsph/fracture strength 1 50e6 45 23e6 weibull 20 77
+variable strain equal -f_ltop[2]/0.1524
+thermo_style custom step v_strain f_ltop
+run 400
+write_dump all custom {out}/b.dump id x y vx vy d2_S[1] d2_S[2] d2_S[4] modify sort id format float %.16g
+"""
+
+
+def test_rock_restart_mid_loading(tmp_path):
+    """Mid-loading restart of the UCS sample: the rock pair's coefficients, the deviatoric stress,
+    the phases and the platen travel (fix cdsph/load's restart record) come back, and the state after
+    the restart equals the uninterrupted run's to round-off."""
+    (tmp_path / "a.in").write_text(RESTART_A.format(out=tmp_path))
+    (tmp_path / "b.in").write_text(RESTART_B.format(out=tmp_path, skin=0.3 * 1.2 * 0.004))
+    bench = ROOT / "lammps-inputs" / "benchmarks"
+    run_lmp(tmp_path / "a.in", tmp_path / "ra", cwd=bench)
+    p = run_lmp(tmp_path / "b.in", tmp_path / "rb", cwd=bench)
+    assert "sph/rock-damage: kernel cubic" in p.stdout
+    a = io.read_dump(tmp_path / "a.dump")[-1]
+    b = io.read_dump(tmp_path / "b.dump")[-1]
+    for c in ("x", "y", "vx", "vy", "d2_S[1]", "d2_S[2]", "d2_S[4]"):
+        scale = max(np.abs(a[c]).max(), 1e-30)
+        assert np.abs(a[c] - b[c]).max() < 1e-10 * scale, c
+    assert np.abs(a["d2_S[2]"]).max() > 1e6    # loaded
+    # the platen travel kept counting across the restart: 800 steps at 0.5 m/s
+    e6, nu6, rho6 = 6.0e9, 0.28, 2650.0
+    cp = np.sqrt((e6 / (3 * (1 - 2 * nu6)) + 4 / 3 * e6 / (2 * (1 + nu6))) / rho6)
+    dt = 0.25 * 1.2 * 0.004 / cp
+    strain = io.read_log(tmp_path / "rb" / "log.lammps").thermo("v_strain")[-1]
+    assert abs(strain / (800 * dt * 0.5 / 0.1524) - 1) < 1e-6

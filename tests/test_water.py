@@ -8,7 +8,7 @@ import pytest
 
 from cdsph import io, metrics, reference
 
-from conftest import BENCH, run_lmp
+from conftest import BENCH, assert_lammps_error, run_lmp
 
 A = 0.146
 G = 9.81
@@ -365,9 +365,7 @@ create_box 2 box
      "Compute sph/probe: unknown kernel 'gauss', expected 'cubic' or 'wendland'"),
 ])
 def test_bad_input_gives_named_error(tmp_path, cmds, expected):
-    p = run_lmp(None, tmp_path, stdin=BASE + cmds + "\n", check=False)
-    assert p.returncode != 0
-    assert "ERROR" in p.stdout and expected in p.stdout, p.stdout[-1500:]
+    assert_lammps_error(tmp_path, BASE + cmds, expected)
 
 
 def test_requires_atom_style_sph(tmp_path):
