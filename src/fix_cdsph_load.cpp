@@ -3,6 +3,7 @@
 
    fix ID group cdsph/load velocity vx vy vz normal x|y|z +|- area A
    fix ID group cdsph/load servo x|y|z +|- target sigma gain G vmax V area A [tol f] [hold N]
+   [tangential fixed|free]: free leaves the tangential motion to the forces (frictionless face)
 
    The particles of the group are boundary particles of a sample (for example a platen of rock
    particles): after the pair forces are computed, their total force is the reaction of the sample
@@ -39,7 +40,7 @@ static int parse_dir(const char *s)
 
 FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(0), dir(-1), sign(1.0), target(0.0), gain(0.0), vmax(0.0), tol(0.01),
-    hold(100), held(0), stopped(0), area(0.0), stress(0.0), disp(0.0), vnow(0.0)
+    hold(100), held(0), stopped(0), area(0.0), slide(0), stress(0.0), disp(0.0), vnow(0.0)
 {
   vel[0] = vel[1] = vel[2] = 0.0;
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix cdsph/load (velocity or servo)", error);
@@ -76,12 +77,24 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
       continue;
     }
+    if (strcmp(kw, "tangential") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load tangential", error);
+      if (strcmp(arg[iarg + 1], "fixed") == 0)
+        slide = 0;
+      else if (strcmp(arg[iarg + 1], "free") == 0)
+        slide = 1;
+      else
+        error->all(FLERR, "Fix cdsph/load tangential: expected 'fixed' or 'free', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+      continue;
+    }
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
     if (strcmp(kw, "target") && strcmp(kw, "gain") && strcmp(kw, "vmax") && strcmp(kw, "area") &&
         strcmp(kw, "tol") && strcmp(kw, "hold"))
       error->all(FLERR,
-                 "Fix cdsph/load: unknown keyword '{}', expected normal, target, gain, vmax, area, "
-                 "tol or hold",
+                 "Fix cdsph/load: unknown keyword '{}', expected normal, tangential, target, gain, "
+                 "vmax, area, tol or hold",
                  kw);
     if (strcmp(kw, "hold") == 0) {
       hold = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -160,6 +173,7 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) {
+      if (slide && k != dir) continue;    // frictionless face: tangential motion left to the forces
       f[i][k] = 0.0;
       v[i][k] = vset[k];
       vest[i][k] = vset[k];

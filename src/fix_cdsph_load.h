@@ -35,6 +35,7 @@ class FixCDSPHLoad : public Fix {
   double target, gain, vmax, tol;
   int hold, held, stopped;
   double area;
+  int slide;             // 1: the face slides freely along the tangential directions
   double stress;         // normal reaction stress on the group, compression positive (Pa)
   double disp;           // travel of the group along dir since the fix was defined (m)
   double vnow;           // current velocity along dir

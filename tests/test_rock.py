@@ -252,11 +252,11 @@ def ucs_elastic(tmp_path_factory):
 
 
 def test_ucs_initial_slope_is_plane_strain_modulus(ucs_elastic):
-    """Platens at 0.5 m/s on the 76.2 x 152.4 mm sample: the slope of platen stress against strain
-    over strain 0.001-0.004 (after the first stress waves have crossed the sample) is the
-    plane-strain modulus with free sides, E/(1 - nu^2) = 6.51 GPa. Measured -4% at dx = 2 mm and -2%
-    at 1 mm (first order in dx, -var dx 0.001 -var t_end 0.001): the
-    free sides' outer particles have truncated kernels and are softer; 6% is the bound."""
+    """Frictionless platens at 0.5 m/s on the 76.2 x 152.4 mm sample: the slope of platen stress
+    against strain over strain 0.001-0.004 (after the first stress waves have crossed the sample) is
+    the plane-strain modulus with free sides, E/(1 - nu^2) = 6.51 GPa. Measured -5.3% at dx = 2 mm
+    and -2.7% at 1 mm (first order in dx; -var dx 0.001 -var t_end 0.001): the free sides' outer
+    particles have truncated kernels and are softer. 7% is the bound at 2 mm."""
     tab, _ = ucs_elastic
     e, s = tab["strain"], tab["stress"]
     w = (e > 0.001) & (e < 0.004)
@@ -264,7 +264,7 @@ def test_ucs_initial_slope_is_plane_strain_modulus(ucs_elastic):
     slope = np.polyfit(e[w], s[w], 1)[0]
     ref = 6.0e9 / (1 - 0.28 ** 2)
     assert abs(tab.header_value("E/(1-nu^2)") / ref - 1) < 1e-5
-    assert abs(slope / ref - 1) < 0.06, slope / ref
+    assert abs(slope / ref - 1) < 0.07, slope / ref
     assert np.all(tab["cracks_tensile"] == 0) and np.all(tab["cracks_shear"] == 0)    # elastic
 
 
@@ -283,6 +283,8 @@ def test_crack_counts_never_decrease(ucs_elastic):
      "Fix cdsph/load: expected direction x, y or z, got 'w'"),
     ("fix l all cdsph/load servo y + target 1e6 area 1",
      "Fix cdsph/load servo needs 'target', 'gain' and 'vmax' (all > 0)"),
+    ("fix l all cdsph/load velocity 0 -1 0 normal y + area 1 tangential slippery",
+     "Fix cdsph/load tangential: expected 'fixed' or 'free', got 'slippery'"),
     ("fix f all cdsph/fracture weibull 20 5", "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'"),
     ("fix f all cdsph/fracture strength 1 5e6 95 1e6",
      "Fix cdsph/fracture strength: friction angle must be in [0, 90) degrees, got 95"),
@@ -321,8 +323,8 @@ include ../cdsph_state.inc
 neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
 fix integrate all cdsph/integrate
-fix lbot bot cdsph/load velocity 0 0 0 normal y - area 0.0762
-fix ltop top cdsph/load velocity 0 -0.5 0 normal y + area 0.0762
+fix lbot bot cdsph/load velocity 0 0 0 normal y - area 0.0762 tangential free
+fix ltop top cdsph/load velocity 0 -0.5 0 normal y + area 0.0762 tangential free
 fix frac sample cdsph/fracture strength 1 50e6 45 23e6 weibull 20 77
 variable strain equal -f_ltop[2]/0.1524
 thermo_style custom step v_strain f_ltop
