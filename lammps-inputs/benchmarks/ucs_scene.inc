@@ -2,8 +2,8 @@
 # 76.2 x 152.4 mm sample (Sec. 3.1, Table 1 rock matrix), 2D plane strain, between two platens of
 # three rows of the same rock at its ends: the bottom one held, the top one driven down at
 # v_load (0.5 m/s, the paper's loading rate, taken as the platens' relative speed). Free sides.
-# The platens are frictionless (tangential free), as lubricated laboratory platens: bonded platens
-# (tangential fixed) crack in tension first and peak at 155 MPa instead of
+# The platens are frictionless (-var platen free, default), as lubricated laboratory platens: bonded
+# platens (-var platen fixed) crack in tension first and peak at 155 MPa instead of
 # 218 MPa (docs/validation_rock.md).
 # Expects dx, t_end, out, hfac, kernel to be set; the including deck adds the fracture fix.
 units           si
@@ -53,5 +53,6 @@ set             type 1 d_wfac 1.0
 pair_style      sph/rock-damage kernel ${kernel} artstress 0.3 4
 pair_coeff      * * ${rho0} ${E} ${nu} ${h} beta1 1 beta2 2 dp ${dx}
 fix             integrate all cdsph/integrate
-fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${W} tangential free
-fix             ltop top cdsph/load velocity 0 -${v_load} 0 normal y + area ${W} tangential free
+variable        platen index free                 # free: frictionless platens; fixed: bonded
+fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${W} tangential ${platen}
+fix             ltop top cdsph/load velocity 0 -${v_load} 0 normal y + area ${W} tangential ${platen}
