@@ -2,7 +2,7 @@
    CDSPH for LAMMPS: fix cdsph/fracture, the fracture switch (paper Eqs. 7-8)
 
    fix ID group cdsph/fracture strength T c phi sigma_t [strength ...] [weibull m seed]
-                                [switch on|off] [every N]
+                                [switch on|off] [smooth yes|no] [every N]
 
    After each step every intact rock particle (phase ROCK) of the group is checked with the
    principal stresses sigma_1 >= sigma_2 >= sigma_3 (tension positive) of sigma = -P I + S:
@@ -12,6 +12,8 @@
    with w the particle's strength factor (d_wfac; Weibull with shape m and mean 1 if asked for, drawn
    from the atom ID so that it is the same on any number of ranks). A failed particle becomes a
    discontinuous particle (phase DP, psi = 0 to all its kernel neighbours) with i_crack 1 or 2.
+   With 'smooth yes' the stress tested is the kernel-smoothed one of the rock pair style
+   (sum_b V_b sigma_b W_ab / sum_b V_b W_ab), which filters particle-level stress noise.
    Global vector: number of tensile and shear cracks; scalar: their sum. 'switch off' (or
    fix_modify ID switch off) suspends the checks, e.g. while in-situ stress balances.
 ------------------------------------------------------------------------- */
@@ -40,7 +42,7 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), strength_on(1), weibull_flag(0), seed(0), wm(0.0), phase_index(-1),
+    Fix(lmp, narg, arg), strength_on(1), smooth(0), rock(nullptr), weibull_flag(0), seed(0), wm(0.0), phase_index(-1),
     crack_index(-1), wfac_index(-1), s_index(-1), K(nullptr), rho0(nullptr)
 {
   const int n = atom->ntypes;
@@ -97,6 +99,10 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/fracture switch", error);
       strength_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "smooth") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/fracture smooth", error);
+      smooth = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "every") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/fracture every", error);
       nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -106,7 +112,7 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else
       error->all(FLERR,
-                 "Fix cdsph/fracture: unknown keyword '{}', expected strength, weibull, switch or every",
+                 "Fix cdsph/fracture: unknown keyword '{}', expected strength, weibull, switch, smooth or every",
                  arg[iarg]);
   }
   int any = 0;
@@ -147,7 +153,7 @@ void FixCDSPHFracture::init()
   if (s_index < 0 || flag != 1 || cols != 6)
     error->all(FLERR, "Fix cdsph/fracture requires the per-atom array 'S' of 6 columns: include "
                       "lammps-inputs/cdsph_state.inc");
-  Pair *rock = force->pair_match("sph/rock-damage", 0, 0);
+  rock = force->pair_match("sph/rock-damage", 0, 0);
   if (!rock) error->all(FLERR, "Fix cdsph/fracture requires pair style sph/rock-damage");
   int dim = 0;
   K = (double *) rock->extract("K", dim);
@@ -207,15 +213,22 @@ int FixCDSPHFracture::check()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
+  double **ssm = nullptr;
+  if (smooth) {
+    int ncol = 0;
+    ssm = (double **) rock->extract_peratom("sigma_smooth", ncol);
+  }
   int changed = 0;
   if (strength_on) {
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & groupbit) || phase[i] != ROCK) continue;
       const int t = type[i];
       if (!typeset[t]) continue;
-      const double p = K[t] * (rho[i] / rho0[t] - 1.0);
       double ev[3];
-      principal(S[i], p, ev);
+      if (ssm)
+        principal(ssm[i], 0.0, ev);    // already sigma = -P I + S, kernel-smoothed
+      else
+        principal(S[i], K[t] * (rho[i] / rho0[t] - 1.0), ev);
       const double w = wfac[i];
       int fail = 0;
       if (ev[0] >= w * tension[t])

@@ -39,7 +39,7 @@
 using namespace LAMMPS_NS;
 using namespace CDSPH;
 
-enum { COMM_S, COMM_GRADV };
+enum { COMM_S, COMM_GRADV, COMM_SSM };
 
 static inline void full3(const double *s, double m[3][3])
 {
@@ -66,7 +66,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   h = beta1 = beta2 = dp = cut = nullptr;
   phase_index = s_index = ds_index = -1;
   nmax = 0;
-  gradv = rart = nullptr;
+  gradv = rart = ssm = nullptr;
   commflag = COMM_S;
   comm_forward = 6;
   comm_reverse = 9;
@@ -76,6 +76,7 @@ PairSPHRockDamage::~PairSPHRockDamage()
 {
   memory->destroy(gradv);
   memory->destroy(rart);
+  memory->destroy(ssm);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -98,8 +99,10 @@ void PairSPHRockDamage::grow(int n)
   nmax = n;
   memory->destroy(gradv);
   memory->destroy(rart);
+  memory->destroy(ssm);
   memory->create(gradv, nmax, 9, "sph/rock-damage:gradv");
   memory->create(rart, nmax, 6, "sph/rock-damage:rart");
+  memory->create(ssm, nmax, 9, "sph/rock-damage:ssm");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -164,10 +167,39 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   // pass 1: velocity gradient
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < 9; k++) gradv[i][k] = 0.0;
-  rock_pairs([&](int i, int j, int, int, double mi, double mj, const double *d, double, double,
-                 double, double F) {
+  // smoothed stress for the fracture criterion: sum_b V_b sigma_b W_ab / sum_b V_b W_ab, self
+  // included (columns 0-5 stress, 6 the weight)
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 9; k++) ssm[i][k] = 0.0;
+  auto add_sigma = [&](int to, int from, double wv) {
+    const int t = type[from];
+    const double p = K[t] * (rho[from] / rho0[t] - 1.0);
+    const double *sf = S[from];
+    double *o = ssm[to];
+    o[0] += wv * (sf[0] - p);
+    o[1] += wv * (sf[1] - p);
+    o[2] += wv * (sf[2] - p);
+    o[3] += wv * sf[3];
+    o[4] += wv * sf[4];
+    o[5] += wv * sf[5];
+    o[6] += wv;
+  };
+  for (int i = 0; i < nlocal; i++) {
+    if (phase[i] != ROCK) continue;
+    const int t = type[i];
+    double w0, dw0;
+    shape_q(kernel, 0.0, w0, dw0);
+    add_sigma(i, i, sigma / pow(h[t][t], dim) * w0 * (rmass ? rmass[i] : mass[t]) / rho[i]);
+  }
+  rock_pairs([&](int i, int j, int itype, int jtype, double mi, double mj, const double *d,
+                 double, double hij, double w, double F) {
     const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
     const double vi = mj / rho[j], vj = mi / rho[i];
+    const double wk = sigma / pow(hij, dim) * w;
+    add_sigma(i, j, wk * vi);
+    if (newton_pair || j < nlocal) add_sigma(j, i, wk * vj);
+    (void) itype;
+    (void) jtype;
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++) {
         const double t = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad_a W)^b
@@ -178,7 +210,12 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   if (newton_pair) {
     commflag = COMM_GRADV;
     comm->reverse_comm(this, 9);
+    commflag = COMM_SSM;
+    comm->reverse_comm(this, 7);
   }
+  for (int i = 0; i < nlocal; i++)
+    if (ssm[i][6] > 0.0)
+      for (int k = 0; k < 6; k++) ssm[i][k] /= ssm[i][6];
 
   // stress rate (Jaumann) of local rock
   for (int i = 0; i < nlocal; i++) {
@@ -572,16 +609,29 @@ void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHRockDamage::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  double **a = (commflag == COMM_SSM) ? ssm : gradv;
+  const int nc = (commflag == COMM_SSM) ? 7 : 9;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 9; k++) buf[m++] = gradv[i][k];
+    for (int k = 0; k < nc; k++) buf[m++] = a[i][k];
   return m;
 }
 
 void PairSPHRockDamage::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  double **a = (commflag == COMM_SSM) ? ssm : gradv;
+  const int nc = (commflag == COMM_SSM) ? 7 : 9;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < 9; k++) gradv[list[i]][k] += buf[m++];
+    for (int k = 0; k < nc; k++) a[list[i]][k] += buf[m++];
+}
+
+void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
+{
+  if (strcmp(str, "sigma_smooth") == 0) {
+    ncol = 9;
+    return (void *) ssm;
+  }
+  return nullptr;
 }
 
 double PairSPHRockDamage::memory_usage()

@@ -30,6 +30,7 @@ class PairSPHRockDamage : public Pair {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -49,6 +50,7 @@ class PairSPHRockDamage : public Pair {
   int nmax;
   double **gradv;    // velocity gradient L^{ab} = dv^a/dx^b (9), local + ghost partial sums
   double **rart;     // artificial stress R (6: xx yy zz xy xz yz) of local and ghost atoms
+  double **ssm;      // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
   int commflag;
 
   void allocate();

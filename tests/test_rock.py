@@ -172,6 +172,7 @@ set type 1 d2_S[3] {szz}
 pair_style sph/rock-damage kernel wendland
 pair_coeff * * 2500 1.0e9 0.25 0.02
 fix frac all cdsph/fracture strength 1 {c} {phi} {t} {extra}
+fix integrate all cdsph/integrate
 variable nt equal f_frac[1]
 variable ns equal f_frac[2]
 thermo_style custom step v_nt v_ns
@@ -206,12 +207,14 @@ def test_tension_cut_off(tmp_path, factor, expect):
     assert np.all(fr["i_crack"] == expect) and np.all(fr["i_phase"] == (2 if expect else 1))
 
 
+@pytest.mark.parametrize("smooth", ["no", "yes"])
 @pytest.mark.parametrize("factor,expect", [(0.99, 0), (1.01, 2)])
-def test_mohr_coulomb_uniaxial(tmp_path, factor, expect):
+def test_mohr_coulomb_uniaxial(tmp_path, factor, expect, smooth):
     """Uniaxial compression s (sigma_yy = -s, others 0): shear cracks exactly when s passes
-    2 c cos(phi) / (1 - sin(phi)) (the Mohr-Coulomb UCS), none below."""
+    2 c cos(phi) / (1 - sin(phi)) (the Mohr-Coulomb UCS), none below; the kernel-smoothed stress
+    of a uniform field is the field itself (Shepard), so 'smooth yes' gives the same answer."""
     s = factor * UCS
-    fr, nt, ns = fracture(tmp_path, "s", s / 3, (s / 3, -2 * s / 3, s / 3))
+    fr, nt, ns = fracture(tmp_path, "s", s / 3, (s / 3, -2 * s / 3, s / 3), extra=f"smooth {smooth}")
     n = len(fr["id"])
     assert nt == 0 and ns == (n if expect else 0)
     assert np.all(fr["i_crack"] == expect)
@@ -291,7 +294,7 @@ def test_crack_counts_never_decrease(ucs_elastic):
     ("fix f all cdsph/fracture strength 1 5e6 30 1e6 weibull 0 5",
      "Fix cdsph/fracture weibull: shape m must be > 0, got 0"),
     ("fix f all cdsph/fracture strength 1 5e6 30 1e6 smear 1",
-     "Fix cdsph/fracture: unknown keyword 'smear', expected strength, weibull, switch or every"),
+     "Fix cdsph/fracture: unknown keyword 'smear', expected strength, weibull, switch, smooth or every"),
 ])
 def test_bad_loading_and_fracture_input(tmp_path, cmds, expected):
     assert_lammps_error(tmp_path, BASE + cmds, expected)
@@ -355,3 +358,22 @@ def test_rock_restart_mid_loading(tmp_path):
     dt = 0.25 * 1.2 * 0.004 / cp
     strain = io.read_log(tmp_path / "rb" / "log.lammps").thermo("v_strain")[-1]
     assert abs(strain / (800 * dt * 0.5 / 0.1524) - 1) < 1e-6
+
+
+def test_homogeneous_ucs_is_mohr_coulomb(tmp_path):
+    """The homogeneous sample (frictionless platens, Table 1 strengths, criterion on the
+    kernel-smoothed stress) peaks within 5% of the Mohr-Coulomb UCS 2c cos(phi)/(1 - sin(phi)) =
+    241.4 MPa (issue 3's target): measured 233.1 MPa (-3.5%) at dx = 2 mm, failing in shear. On the
+    unsmoothed particle stress it peaks at 218.5 MPa (-9.5%, particle-level stress noise). About
+    2.5 minutes."""
+    run_lmp(ROOT / "lammps-inputs" / "benchmarks" / "ucs_homogeneous.in", tmp_path,
+            {"out": tmp_path / "ucs"})
+    tab = io.read_dat(tmp_path / "ucs.dat")
+    ucs = tab.header_value("(1-sin(phi))")
+    assert abs(ucs / 241.421e6 - 1) < 1e-4
+    peak = tab["stress"].max()
+    assert abs(peak / ucs - 1) < 0.05, peak
+    k = np.argmax(tab["stress"])
+    after = slice(k, None)
+    assert tab["cracks_shear"][after].max() > tab["cracks_tensile"][after].max()    # shear failure
+    assert np.all(tab["cracks_shear"][:k] == 0)                                      # none before
