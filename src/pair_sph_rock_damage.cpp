@@ -39,7 +39,8 @@
 using namespace LAMMPS_NS;
 using namespace CDSPH;
 
-enum { COMM_S, COMM_GRADV, COMM_SSM };
+enum { COMM_S, COMM_B };
+
 
 static inline void full3(const double *s, double m[3][3])
 {
@@ -62,21 +63,33 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   kernel = CUBIC;
   art_eps = 0.3;
   art_n = 4.0;
+  correct = 1;
   rho0 = K = G = cp = E = nu = nullptr;
   h = beta1 = beta2 = dp = cut = nullptr;
+  ihh = wfac = ffac = iwdp = nullptr;
+  w_self = 1.0;
   phase_index = s_index = ds_index = -1;
   nmax = 0;
-  gradv = rart = ssm = nullptr;
+  acc = cauchy = srho = rart = ssm = nullptr;
+  vol = nullptr;
+  pairs = nullptr;
+  npairs = maxpairs = 0;
   commflag = COMM_S;
+  bcorr = nullptr;
   comm_forward = 6;
-  comm_reverse = 9;
+  comm_reverse = NACC;
 }
 
 PairSPHRockDamage::~PairSPHRockDamage()
 {
-  memory->destroy(gradv);
+  memory->destroy(acc);
+  memory->destroy(cauchy);
+  memory->destroy(srho);
   memory->destroy(rart);
   memory->destroy(ssm);
+  memory->destroy(vol);
+  memory->destroy(bcorr);
+  memory->sfree(pairs);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -91,18 +104,30 @@ PairSPHRockDamage::~PairSPHRockDamage()
     memory->destroy(beta2);
     memory->destroy(dp);
     memory->destroy(cut);
+    memory->destroy(ihh);
+    memory->destroy(wfac);
+    memory->destroy(ffac);
+    memory->destroy(iwdp);
   }
 }
 
 void PairSPHRockDamage::grow(int n)
 {
   nmax = n;
-  memory->destroy(gradv);
+  memory->destroy(acc);
+  memory->destroy(cauchy);
+  memory->destroy(srho);
   memory->destroy(rart);
   memory->destroy(ssm);
-  memory->create(gradv, nmax, 9, "sph/rock-damage:gradv");
+  memory->destroy(vol);
+  memory->destroy(bcorr);
+  memory->create(bcorr, nmax, 6, "sph/rock-damage:bcorr");
+  memory->create(acc, nmax, NACC, "sph/rock-damage:acc");
+  memory->create(cauchy, nmax, 6, "sph/rock-damage:cauchy");
+  memory->create(srho, nmax, 6, "sph/rock-damage:srho");
   memory->create(rart, nmax, 6, "sph/rock-damage:rart");
-  memory->create(ssm, nmax, 9, "sph/rock-damage:ssm");
+  memory->create(ssm, nmax, 7, "sph/rock-damage:ssm");
+  memory->create(vol, nmax, "sph/rock-damage:vol");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -114,7 +139,6 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   if (atom->nmax > nmax) grow(atom->nmax);
 
   // deviatoric stress of ghosts: it changes every step
-  commflag = COMM_S;
   comm->forward_comm(this, 6);
   const int nall = nlocal + atom->nghost;
 
@@ -131,99 +155,143 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   double **dS = atom->darray[ds_index];
   const int newton_pair = force->newton_pair;
   const int dim = domain->dimension;
-  const double sigma = kernel_sigma(kernel, dim);
+  const bool pair_j = newton_pair != 0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  // every rock-rock pair within the cutoff, with grad_a W_ab = d * F (F = (dW/dr)/r < 0)
-  auto rock_pairs = [&](auto &&body) {
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (phase[i] != ROCK) continue;
-      const int itype = type[i];
-      const double mi = rmass ? rmass[i] : mass[itype];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (phase[j] != ROCK) continue;
-        const int jtype = type[j];
-        const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-        const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (rsq >= cutsq[itype][jtype]) continue;
-        const double hij = h[itype][jtype];
-        double w, dwq;
-        shape_q(kernel, sqrt(rsq) / hij, w, dwq);
-        const double F = sigma / pow(hij, dim + 2) * dwq;
-        const double mj = rmass ? rmass[j] : mass[jtype];
-        body(i, j, itype, jtype, mi, mj, d, rsq, hij, w, F);
-      }
+  // pass 0: every rock-rock pair within the cutoff once, with its kernel value (shape w, without
+  // the normalisation) and grad_a W_ab = d * F (F = sigma/h^(d+2) w'(q)/q < 0); a DP (phase 2)
+  // or any other phase drops out here (psi = 0, Eqs. 7-8)
+  npairs = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (phase[i] != ROCK) continue;
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    if (npairs + jnum > maxpairs) {
+      maxpairs = npairs + jnum + maxpairs / 2 + 1024;
+      memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
     }
-  };
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (phase[j] != ROCK) continue;
+      const int jtype = type[j];
+      const double d0 = xi - x[j][0], d1 = yi - x[j][1], d2 = zi - x[j][2];
+      const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      double w, dwq;
+      if (kernel == WENDLAND)
+        shape_in<WENDLAND>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
+      else
+        shape_in<CUBIC>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
+      RockPair &p = pairs[npairs++];
+      p.i = i;
+      p.j = j;
+      p.d[0] = d0;
+      p.d[1] = d1;
+      p.d[2] = d2;
+      p.rsq = rsq;
+      p.w = w;
+      p.F = ffac[itype][jtype] * dwq;
+    }
+  }
 
-  // pass 1: velocity gradient
+  // pass 1: velocity gradient L (0-8), correction matrix A = sum_b V_b (x_b - x_a) (x) grad_a W
+  // (9-14: xx yy zz xy xz yz), smoothed Cauchy stress sum_b V_b sigma_b W_ab (15-20) and its
+  // Shepard weight (21), self included in the last two
   for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 9; k++) gradv[i][k] = 0.0;
-  // smoothed stress for the fracture criterion: sum_b V_b sigma_b W_ab / sum_b V_b W_ab, self
-  // included (columns 0-5 stress, 6 the weight)
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 9; k++) ssm[i][k] = 0.0;
-  auto add_sigma = [&](int to, int from, double wv) {
-    const int t = type[from];
-    const double p = K[t] * (rho[from] / rho0[t] - 1.0);
-    const double *sf = S[from];
-    double *o = ssm[to];
-    o[0] += wv * (sf[0] - p);
-    o[1] += wv * (sf[1] - p);
-    o[2] += wv * (sf[2] - p);
-    o[3] += wv * sf[3];
-    o[4] += wv * sf[4];
-    o[5] += wv * sf[5];
-    o[6] += wv;
+    for (int k = 0; k < NACC; k++) acc[i][k] = 0.0;
+  for (int i = 0; i < nall; i++) {
+    if (phase[i] != ROCK) continue;
+    const int t = type[i];
+    const double p = K[t] * (rho[i] / rho0[t] - 1.0);
+    const double *si = S[i];
+    double *c = cauchy[i];
+    c[0] = si[0] - p;
+    c[1] = si[1] - p;
+    c[2] = si[2] - p;
+    c[3] = si[3];
+    c[4] = si[4];
+    c[5] = si[5];
+    vol[i] = (rmass ? rmass[i] : mass[t]) / rho[i];
+  }
+  auto add_sigma = [&](double *o, const double *c, double wv) {
+    o[15] += wv * c[0];
+    o[16] += wv * c[1];
+    o[17] += wv * c[2];
+    o[18] += wv * c[3];
+    o[19] += wv * c[4];
+    o[20] += wv * c[5];
+    o[21] += wv;
   };
   for (int i = 0; i < nlocal; i++) {
     if (phase[i] != ROCK) continue;
     const int t = type[i];
-    double w0, dw0;
-    shape_q(kernel, 0.0, w0, dw0);
-    add_sigma(i, i, sigma / pow(h[t][t], dim) * w0 * (rmass ? rmass[i] : mass[t]) / rho[i]);
+    add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
   }
-  rock_pairs([&](int i, int j, int itype, int jtype, double mi, double mj, const double *d,
-                 double, double hij, double w, double F) {
+  for (int n = 0; n < npairs; n++) {
+    const RockPair &p = pairs[n];
+    const int i = p.i, j = p.j;
+    const double *d = p.d;
     const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-    const double vi = mj / rho[j], vj = mi / rho[i];
-    const double wk = sigma / pow(hij, dim) * w;
-    add_sigma(i, j, wk * vi);
-    if (newton_pair || j < nlocal) add_sigma(j, i, wk * vj);
-    (void) itype;
-    (void) jtype;
+    const double vi = vol[j], vj = vol[i];
+    const double wk = wfac[type[i]][type[j]] * p.w;
+    const double F = p.F;
+    double t[9];
     for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) {
-        const double t = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad_a W)^b
-        gradv[i][3 * a + b] += vi * t;
-        if (newton_pair || j < nlocal) gradv[j][3 * a + b] += vj * t;
-      }
-  });
-  if (newton_pair) {
-    commflag = COMM_GRADV;
-    comm->reverse_comm(this, 9);
-    commflag = COMM_SSM;
-    comm->reverse_comm(this, 7);
+      for (int b = 0; b < 3; b++) t[3 * a + b] = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad W)^b
+    const double aa[6] = {-d[0] * d[0] * F, -d[1] * d[1] * F, -d[2] * d[2] * F,
+                          -d[0] * d[1] * F, -d[0] * d[2] * F, -d[1] * d[2] * F};
+    double *oi = acc[i];
+    for (int k = 0; k < 9; k++) oi[k] += vi * t[k];
+    for (int k = 0; k < 6; k++) oi[9 + k] += vi * aa[k];
+    add_sigma(oi, cauchy[j], wk * vi);
+    if (pair_j || j < nlocal) {
+      double *oj = acc[j];
+      for (int k = 0; k < 9; k++) oj[k] += vj * t[k];
+      for (int k = 0; k < 6; k++) oj[9 + k] += vj * aa[k];
+      add_sigma(oj, cauchy[i], wk * vj);
+    }
   }
-  for (int i = 0; i < nlocal; i++)
-    if (ssm[i][6] > 0.0)
-      for (int k = 0; k < 6; k++) ssm[i][k] /= ssm[i][6];
+  if (newton_pair) comm->reverse_comm(this, NACC);
 
-  // stress rate (Jaumann) of local rock
+  // stress rate (Jaumann) of local rock; with the gradient correction L = L_raw A^-1 and the
+  // density rate -rho tr(L)
   for (int i = 0; i < nlocal; i++) {
+    double *o = acc[i];
+    for (int k = 0; k < 7; k++) ssm[i][k] = o[15 + k];
+    if (o[21] > 0.0)
+      for (int k = 0; k < 6; k++) ssm[i][k] /= o[21];
     if (phase[i] != ROCK) {
       for (int k = 0; k < 6; k++) dS[i][k] = 0.0;
       continue;
     }
-    const double *L = gradv[i];
+    double L[9];
+    for (int k = 0; k < 9; k++) L[k] = o[k];
+    if (correct) {
+      double a[3][3];
+      full3(o + 9, a);
+      if (dim == 2) a[2][2] = 1.0;
+      double b[3][3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
+      if (invert3(a, b, CORR_MIN_DET)) {
+        for (int r = 0; r < 3; r++)
+          for (int c = 0; c < 3; c++)
+            L[3 * r + c] = o[3 * r] * b[0][c] + o[3 * r + 1] * b[1][c] + o[3 * r + 2] * b[2][c];
+      }
+      double *bi = bcorr[i];
+      bi[0] = b[0][0];
+      bi[1] = b[1][1];
+      bi[2] = b[2][2];
+      bi[3] = 0.5 * (b[0][1] + b[1][0]);
+      bi[4] = 0.5 * (b[0][2] + b[2][0]);
+      bi[5] = 0.5 * (b[1][2] + b[2][1]);
+      drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
+    }
     double eps[3][3], om[3][3], s[3][3];
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++) {
@@ -248,33 +316,41 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     dS[i][5] = r[1][2];
   }
 
-  // artificial stress of local and ghost rock (ghost S and rho are current)
-  for (int i = 0; i < nall; i++) {
-    if (phase[i] != ROCK || art_eps == 0.0) {
-      for (int k = 0; k < 6; k++) rart[i][k] = 0.0;
-      continue;
-    }
-    const int t = type[i];
-    artificial_stress(i, S[i], K[t] * (rho[i] / rho0[t] - 1.0), rho[i], rart[i]);
+  // the correction matrices of the ghosts
+  if (correct) {
+    commflag = COMM_B;
+    comm->forward_comm(this, 6);
+    commflag = COMM_S;
   }
 
-  // pass 2: momentum and continuity
-  rock_pairs([&](int i, int j, int itype, int jtype, double mi, double mj, const double *d,
-                 double rsq, double hij, double w, double F) {
-    double si[3][3], sj[3][3], ra[3][3], rb[3][3];
-    full3(S[i], si);
-    full3(S[j], sj);
-    full3(rart[i], ra);
-    full3(rart[j], rb);
-    const double pi = K[itype] * (rho[i] / rho0[itype] - 1.0);
-    const double pj = K[jtype] * (rho[j] / rho0[jtype] - 1.0);
-    const double ir2i = 1.0 / (rho[i] * rho[i]);
-    const double ir2j = 1.0 / (rho[j] * rho[j]);
+  // per particle: sigma/rho^2 and the artificial stress R of local and ghost rock (ghost S and rho
+  // are current)
+  for (int i = 0; i < nall; i++) {
+    if (phase[i] != ROCK) continue;
+    const double ir2 = 1.0 / (rho[i] * rho[i]);
+    for (int k = 0; k < 6; k++) srho[i][k] = cauchy[i][k] * ir2;
+    if (art_eps == 0.0)
+      for (int k = 0; k < 6; k++) rart[i][k] = 0.0;
+    else
+      artificial_stress(cauchy[i], ir2, rart[i]);
+  }
+
+  // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
+  const bool art4 = (art_n == 4.0);
+  for (int n = 0; n < npairs; n++) {
+    const RockPair &p = pairs[n];
+    const int i = p.i, j = p.j;
+    const int itype = type[i], jtype = type[j];
+    const double *d = p.d;
+    const double F = p.F;
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double mj = rmass ? rmass[j] : mass[jtype];
     const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
     const double vdotr = dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2];
     double pv = 0.0;
     if (vdotr < 0.0) {
-      const double muab = hij * vdotr / (rsq + 0.01 * hij * hij);
+      const double hij = h[itype][jtype];
+      const double muab = hij * vdotr / (p.rsq + 0.01 * hij * hij);
       const double cbar = 0.5 * (cp[itype] + cp[jtype]);
       pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
           (0.5 * (rho[i] + rho[j]));
@@ -282,53 +358,123 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     // artificial stress factor f^n with f = W(r)/W(dp)
     double fn = 0.0;
     if (art_eps > 0.0) {
-      double wd, dwd;
-      shape_q(kernel, dp[itype][jtype] / hij, wd, dwd);
-      if (wd > 0.0) fn = pow(w / wd, art_n);
+      const double q = p.w * iwdp[itype][jtype];
+      if (art4) {
+        const double q2 = q * q;
+        fn = q2 * q2;
+      } else
+        fn = pow(q, art_n);
     }
-    double fv[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) {
-        // sigma/rho^2 of both (sigma = -P I + S), artificial stress, artificial viscosity
-        double t = (si[a][b] * ir2i + sj[a][b] * ir2j) + (ra[a][b] + rb[a][b]) * fn;
-        if (a == b) t -= pi * ir2i + pj * ir2j + pv;
-        fv[a] += t * d[b] * F;
-      }
-    const double mimj = mi * mj;
-    f[i][0] += mimj * fv[0];
-    f[i][1] += mimj * fv[1];
-    f[i][2] += mimj * fv[2];
-    drho[i] += mj * vdotr * F;
-    if (newton_pair || j < nlocal) {
-      f[j][0] -= mimj * fv[0];
-      f[j][1] -= mimj * fv[1];
-      f[j][2] -= mimj * fv[2];
-      drho[j] += mi * vdotr * F;
+    // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
+    const double *sa = srho[i], *sb = srho[j], *ra = rart[i], *rb = rart[j];
+    const double mimjF = mi * mj * F;
+    double fx, fy, fz;
+    if (correct) {
+      // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
+      const double *ba = bcorr[i], *bb = bcorr[j];
+      const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
+                            ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
+                            ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
+      const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
+                            bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
+                            bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
+      double t[6];
+      for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
+      t[0] -= pv;
+      t[1] -= pv;
+      t[2] -= pv;
+      fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
+                    sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
+      fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
+                    sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
+      fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
+                    sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
+    } else {
+      double t[6];
+      for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
+      t[0] -= pv;
+      t[1] -= pv;
+      t[2] -= pv;
+      fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
+      fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
+      fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
     }
-    if (evflag)
-      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fv[0], mimj * fv[1], mimj * fv[2],
-                   d[0], d[1], d[2]);
-  });
+    f[i][0] += fx;
+    f[i][1] += fy;
+    f[i][2] += fz;
+    if (!correct) drho[i] += mj * vdotr * F;
+    if (pair_j || j < nlocal) {
+      f[j][0] -= fx;
+      f[j][1] -= fy;
+      f[j][2] -= fz;
+      if (!correct) drho[j] += mi * vdotr * F;
+    }
+    if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
+  }
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
-   R = -eps sigma'_i / rho^2 for positive principal stresses, rotated back
+   inverse of a 3x3 matrix; false (b untouched) when det(a) < dmin (the matrix of a particle
+   with too few neighbours: no correction there)
 ------------------------------------------------------------------------- */
 
-void PairSPHRockDamage::artificial_stress(int /*i*/, const double *s, double p, double rho,
-                                          double *r) const
+bool PairSPHRockDamage::invert3(const double a[3][3], double b[3][3], double dmin)
 {
+  const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
+  const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
+  const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
+  const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
+  if (!(det >= dmin)) return false;
+  const double id = 1.0 / det;
+  b[0][0] = c00 * id;
+  b[1][0] = c01 * id;
+  b[2][0] = c02 * id;
+  b[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * id;
+  b[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * id;
+  b[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * id;
+  b[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * id;
+  b[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * id;
+  b[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * id;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   R = -eps sigma'_i / rho^2 for the positive principal stresses sigma'_i of the Cauchy stress c
+   (xx yy zz xy xz yz), rotated back; closed form when xz = yz = 0 (always in 2D), Jacobi otherwise
+------------------------------------------------------------------------- */
+
+void PairSPHRockDamage::artificial_stress(const double *c, double ir2, double *r) const
+{
+  const double e = -art_eps * ir2;
+  if (c[4] == 0.0 && c[5] == 0.0) {
+    const double mean = 0.5 * (c[0] + c[1]);
+    const double half = 0.5 * (c[0] - c[1]);
+    const double rad = sqrt(half * half + c[3] * c[3]);
+    const double l1 = mean + rad, l2 = mean - rad;
+    double cs = 1.0, sn = 0.0;    // eigenvector of l1: (cs, sn); of l2: (-sn, cs)
+    if (rad > 0.0) {
+      const double th = 0.5 * atan2(c[3], half);
+      cs = cos(th);
+      sn = sin(th);
+    }
+    const double r1 = (l1 > 0.0) ? e * l1 : 0.0;
+    const double r2 = (l2 > 0.0) ? e * l2 : 0.0;
+    r[0] = r1 * cs * cs + r2 * sn * sn;
+    r[1] = r1 * sn * sn + r2 * cs * cs;
+    r[3] = (r1 - r2) * cs * sn;
+    r[2] = (c[2] > 0.0) ? e * c[2] : 0.0;
+    r[4] = r[5] = 0.0;
+    return;
+  }
   double m[3][3];
-  full3(s, m);
-  for (int a = 0; a < 3; a++) m[a][a] -= p;
+  full3(c, m);
   double ev[3], evec[3][3];
   MathEigen::jacobi3(m, ev, evec);    // eigenvector k is the column evec[.][k]
   double out[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  const double ir2 = 1.0 / (rho * rho);
   for (int k = 0; k < 3; k++) {
     if (ev[k] <= 0.0) continue;
-    const double rk = -art_eps * ev[k] * ir2;
+    const double rk = e * ev[k];
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++) out[a][b] += rk * evec[a][k] * evec[b][k];
   }
@@ -362,10 +508,15 @@ void PairSPHRockDamage::allocate()
   memory->create(beta2, n + 1, n + 1, "pair:beta2");
   memory->create(dp, n + 1, n + 1, "pair:dp");
   memory->create(cut, n + 1, n + 1, "pair:cut");
+  memory->create(ihh, n + 1, n + 1, "pair:ihh");
+  memory->create(wfac, n + 1, n + 1, "pair:wfac");
+  memory->create(ffac, n + 1, n + 1, "pair:ffac");
+  memory->create(iwdp, n + 1, n + 1, "pair:iwdp");
 }
 
 /* ----------------------------------------------------------------------
    pair_style sph/rock-damage [kernel cubic|wendland] [artstress eps n]
+                              [gradient corrected|standard]
 ------------------------------------------------------------------------- */
 
 void PairSPHRockDamage::settings(int narg, char **arg)
@@ -373,6 +524,7 @@ void PairSPHRockDamage::settings(int narg, char **arg)
   kernel = CUBIC;
   art_eps = 0.3;
   art_n = 4.0;
+  correct = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "kernel") == 0) {
@@ -397,8 +549,22 @@ void PairSPHRockDamage::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sph/rock-damage artstress: expected exponent n > 0, got {}",
                    arg[iarg + 2]);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "gradient") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage gradient", error);
+      if (strcmp(arg[iarg + 1], "corrected") == 0)
+        correct = 1;
+      else if (strcmp(arg[iarg + 1], "standard") == 0)
+        correct = 0;
+      else
+        error->all(FLERR,
+                   "Pair style sph/rock-damage gradient: expected 'corrected' or 'standard', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Pair style sph/rock-damage: unknown keyword '{}', expected kernel or artstress",
+      error->all(FLERR,
+                 "Pair style sph/rock-damage: unknown keyword '{}', expected kernel, artstress or "
+                 "gradient",
                  arg[iarg]);
   }
 }
@@ -499,9 +665,9 @@ void PairSPHRockDamage::init_style()
       }
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(lmp,
-                   "  sph/rock-damage: kernel {}, artificial stress eps {} n {}; {} strain; "
-                   "Courant limit 0.25 h/c_p = {:.6g} s\n",
-                   kernel_name(kernel), art_eps, art_n,
+                   "  sph/rock-damage: kernel {}, artificial stress eps {} n {}, {} velocity "
+                   "gradient; {} strain; Courant limit 0.25 h/c_p = {:.6g} s\n",
+                   kernel_name(kernel), art_eps, art_n, correct ? "corrected" : "standard",
                    domain->dimension == 2 ? "plane" : "3D", dtmax);
     if (update->dt > dtmax)
       error->warning(FLERR,
@@ -520,6 +686,16 @@ double PairSPHRockDamage::init_one(int i, int j)
   beta2[j][i] = beta2[i][j];
   dp[j][i] = dp[i][j];
   cut[j][i] = cut[i][j];
+  const int dim = domain->dimension;
+  const double sig = kernel_sigma(kernel, dim);
+  double wd, dwd, w0;
+  shape(kernel, dp[i][j] / h[i][j], wd, dwd);
+  shape(kernel, 0.0, w0, dwd);
+  w_self = w0;
+  ihh[i][j] = ihh[j][i] = 1.0 / h[i][j];
+  wfac[i][j] = wfac[j][i] = sig / pow(h[i][j], dim);
+  ffac[i][j] = ffac[j][i] = sig / pow(h[i][j], dim + 2);
+  iwdp[i][j] = iwdp[j][i] = (wd > 0.0) ? 1.0 / wd : 0.0;
   return cut[i][j];
 }
 
@@ -527,18 +703,19 @@ double PairSPHRockDamage::init_one(int i, int j)
 
 void PairSPHRockDamage::write_restart_settings(FILE *fp)
 {
-  double s[3] = {(double) kernel, art_eps, art_n};
-  fwrite(s, sizeof(double), 3, fp);
+  double s[4] = {(double) kernel, art_eps, art_n, (double) correct};
+  fwrite(s, sizeof(double), 4, fp);
 }
 
 void PairSPHRockDamage::read_restart_settings(FILE *fp)
 {
-  double s[3];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 3, fp, nullptr, error);
-  MPI_Bcast(s, 3, MPI_DOUBLE, 0, world);
+  double s[4];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 4, fp, nullptr, error);
+  MPI_Bcast(s, 4, MPI_DOUBLE, 0, world);
   kernel = (int) s[0];
   art_eps = s[1];
   art_n = s[2];
+  correct = (int) s[3];
 }
 
 void PairSPHRockDamage::write_restart(FILE *fp)
@@ -591,44 +768,40 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
 
 int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  double **S = atom->darray[s_index];
+  double **a = (commflag == COMM_B) ? bcorr : atom->darray[s_index];
   int m = 0;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < 6; k++) buf[m++] = S[list[i]][k];
+    for (int k = 0; k < 6; k++) buf[m++] = a[list[i]][k];
   return m;
 }
 
 void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
 {
-  double **S = atom->darray[s_index];
+  double **a = (commflag == COMM_B) ? bcorr : atom->darray[s_index];
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
+    for (int k = 0; k < 6; k++) a[i][k] = buf[m++];
 }
 
 int PairSPHRockDamage::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  double **a = (commflag == COMM_SSM) ? ssm : gradv;
-  const int nc = (commflag == COMM_SSM) ? 7 : 9;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < nc; k++) buf[m++] = a[i][k];
+    for (int k = 0; k < NACC; k++) buf[m++] = acc[i][k];
   return m;
 }
 
 void PairSPHRockDamage::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  double **a = (commflag == COMM_SSM) ? ssm : gradv;
-  const int nc = (commflag == COMM_SSM) ? 7 : 9;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < nc; k++) a[list[i]][k] += buf[m++];
+    for (int k = 0; k < NACC; k++) acc[list[i]][k] += buf[m++];
 }
 
 void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
 {
   if (strcmp(str, "sigma_smooth") == 0) {
-    ncol = 9;
+    ncol = 7;
     return (void *) ssm;
   }
   return nullptr;
@@ -636,5 +809,5 @@ void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
 
 double PairSPHRockDamage::memory_usage()
 {
-  return (double) nmax * 15.0 * sizeof(double);
+  return (double) nmax * (NACC + 31.0) * sizeof(double) + (double) maxpairs * sizeof(RockPair);
 }

@@ -40,22 +40,40 @@ class PairSPHRockDamage : public Pair {
  protected:
   int kernel;
   double art_eps, art_n;    // Monaghan artificial stress: epsilon and exponent n
+  int correct;              // 1: kernel-gradient-corrected velocity gradient (default), 0: standard
 
   // per type
   double *rho0, *K, *G, *cp, *E, *nu;
   // per type pair
   double **h, **beta1, **beta2, **dp, **cut;
+  double **ihh, **wfac, **ffac, **iwdp;    // 1/h, sigma/h^d, sigma/h^(d+2), 1/w(dp/h)
+  double w_self;                           // shape w(0)
 
   int phase_index, s_index, ds_index;
   int nmax;
-  double **gradv;    // velocity gradient L^{ab} = dv^a/dx^b (9), local + ghost partial sums
-  double **rart;     // artificial stress R (6: xx yy zz xy xz yz) of local and ghost atoms
-  double **ssm;      // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
+  static constexpr int NACC = 22;
+  static constexpr double CORR_MIN_DET = 0.05;    // det(A) below which a particle is not corrected
+  double **acc;       // pass-1 sums (reverse-communicated): L raw (0-8), A (9-14), smoothed
+                      // Cauchy stress (15-20) and its Shepard weight (21)
+  double **cauchy;    // Cauchy stress -P I + S (6: xx yy zz xy xz yz), local and ghost
+  double **srho;      // cauchy / rho^2
+  double **rart;      // artificial stress R (6) of local and ghost atoms
+  double **ssm;       // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
+  double *vol;        // m / rho
+  double **bcorr;     // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
   int commflag;
+
+  struct RockPair {
+    int i, j;
+    double d[3], rsq, w, F;
+  };
+  RockPair *pairs;
+  int npairs, maxpairs;
 
   void allocate();
   void grow(int);
-  void artificial_stress(int i, const double *s, double p, double rho, double *r) const;
+  void artificial_stress(const double *c, double ir2, double *r) const;
+  static bool invert3(const double a[3][3], double b[3][3], double dmin);
 };
 
 }    // namespace LAMMPS_NS

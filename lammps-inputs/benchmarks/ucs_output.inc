@@ -5,7 +5,8 @@ variable        strain equal -f_ltop[2]/${H}
 variable        stress equal 0.5*(f_ltop+f_lbot)
 variable        nt equal f_frac[1]
 variable        ns equal f_frac[2]
-variable        every equal ternary(round(2.0e-5/${dt})>1,round(2.0e-5/${dt}),1)
+variable        dt_out index 2.0e-5                # output interval (s); calibration uses 1e-6
+variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
 print           "# ${label}: 76.2 x 152.4 mm, dx = ${dx} m, h = ${h} m, E = ${E} Pa, nu = ${nu}, c = ${c} Pa, phi = ${phi} deg, sigma_t = ${sigt} Pa, v = ${v_load} m/s" file ${out}.dat screen no
 print           "# plane-strain modulus E/(1-nu^2) = $(v_E/(1-v_nu^2):%.6g) Pa; Mohr-Coulomb UCS 2c cos(phi)/(1-sin(phi)) = $(2*v_c*cos(v_phi*PI/180)/(1-sin(v_phi*PI/180)):%.6g) Pa" append ${out}.dat screen no
 fix             out all print ${every} "${t} ${strain} ${stress} ${nt} ${ns}" append ${out}.dat screen no title "# time strain stress cracks_tensile cracks_shear"

@@ -6,6 +6,8 @@
 # platens (-var platen fixed) crack in tension first and peak at 155 MPa instead of
 # 218 MPa (docs/validation_rock.md).
 # Expects dx, t_end, out, hfac, kernel to be set; the including deck adds the fracture fix.
+# Material and strengths are index variables: -var E, nu, rho0, c, phi, sigt, v_load override them
+# (cdsph calibrate does).
 units           si
 dimension       2
 atom_style      sph
@@ -15,13 +17,13 @@ newton          on
 
 variable        W equal 0.0762
 variable        H equal 0.1524
-variable        rho0 equal 2650.0
-variable        E equal 6.0e9
-variable        nu equal 0.28
-variable        c equal 50.0e6                    # Table 1 cohesion (Pa)
-variable        phi equal 45.0                    # Table 1 friction angle (deg)
-variable        sigt equal 23.0e6                 # Table 1 tensile strength (Pa)
-variable        v_load equal 0.5
+variable        rho0 index 2650.0
+variable        E index 6.0e9
+variable        nu index 0.28
+variable        c index 50.0e6                    # Table 1 cohesion (Pa)
+variable        phi index 45.0                    # Table 1 friction angle (deg)
+variable        sigt index 23.0e6                 # Table 1 tensile strength (Pa)
+variable        v_load index 0.5
 variable        h equal ${hfac}*${dx}
 variable        cp equal sqrt((${E}/(3*(1-2*${nu}))+4/3*${E}/(2*(1+${nu})))/${rho0})
 variable        dt equal 0.25*${h}/${cp}

@@ -58,6 +58,60 @@ def _log(args) -> int:
     return 0
 
 
+def _ucs(args) -> int:
+    from . import rock
+
+    tabs = [io.read_dat(f) for f in args.dat]
+    for f, tab in zip(args.dat, tabs):
+        r = rock.stress_strain(tab)
+        lo, hi = r.window
+        print(f"ucs {f}: UCS {r.ucs / 1e6:.4g} MPa at strain {100 * r.strain_at_peak:.4g}%; "
+              f"apparent modulus {r.modulus / 1e9:.4g} GPa (slope over {lo:g}-{hi:g} of the peak, "
+              f"{r.npoints} points); cracks at peak {r.cracks_at_peak[0]} tensile "
+              f"{r.cracks_at_peak[1]} shear, at the end {r.cracks_tensile} tensile "
+              f"{r.cracks_shear} shear; stress drop after the peak {100 * r.post_peak_drop:.0f}%")
+    if args.output:
+        from . import plots
+
+        print("wrote", plots.stress_strain(tabs, args.output, labels=args.dat))
+    return 0
+
+
+def _plate(args) -> int:
+    from . import rock
+
+    tabs = [io.read_dat(f) for f in args.dat]
+    for f, tab in zip(args.dat, tabs):
+        T = tab.header_value("period")
+        o = rock.oscillation(tab["time"], tab["tip_y"])
+        print(f"plate {f}: period {o.period:.5g} s over {o.nperiods:.1f} periods, "
+              f"{100 * (o.period / T - 1):+.2f}% of thin-plate theory {T:.5g} s; tip amplitude "
+              f"{1e3 * o.amplitude:.3g} mm; last/first swing {o.decay:.3f}")
+    if args.output:
+        from . import plots
+
+        print("wrote", plots.plate(tabs, args.output, labels=args.dat,
+                                   period=tabs[0].header_value("period")))
+    return 0
+
+
+def _calibrate(args) -> int:
+    from . import rock
+
+    extra = dict(kv.split("=", 1) for kv in args.var or [])
+    cal = rock.calibrate(args.deck, args.target_modulus, args.target_ucs, args.workdir,
+                         E0=args.E0, c0=args.c0, sigt0=args.sigt0, phi=args.phi, tol=args.tol,
+                         max_iter=args.max_iter, extra=extra, np_=args.np)
+    print(f"calibrated {args.deck} in {cal.iterations} runs ({'converged' if cal.converged else 'NOT converged'}): "
+          f"E = {cal.E:.6g} Pa, c = {cal.c:.6g} Pa, sigma_t = {cal.sigt:.6g} Pa, phi = {cal.phi:g} deg "
+          f"-> apparent modulus {cal.modulus:.5g} Pa ({100 * cal.modulus_error:+.2f}%), "
+          f"UCS {cal.ucs:.5g} Pa ({100 * cal.ucs_error:+.2f}%)")
+    print(f"  use: -var E {cal.E:.6g} -var c {cal.c:.6g} -var sigt {cal.sigt:.6g}")
+    if args.json:
+        print("wrote", rock.write_calibration(cal, args.json))
+    return 0 if cal.converged else 1
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="cdsph", description="CDSPH for LAMMPS post-processing")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -76,6 +130,29 @@ def main(argv=None) -> int:
     lg = sub.add_parser("log", help="particle-steps per second of a LAMMPS log")
     lg.add_argument("log")
     lg.set_defaults(func=_log)
+    u = sub.add_parser("ucs", help="UCS, apparent modulus and crack counts of UCS tables")
+    u.add_argument("dat", nargs="+")
+    u.add_argument("-o", "--output", help="PNG of the stress-strain and crack curves")
+    u.set_defaults(func=_ucs)
+    pl = sub.add_parser("plate", help="period of the oscillating plate against thin-plate theory")
+    pl.add_argument("dat", nargs="+")
+    pl.add_argument("-o", "--output")
+    pl.set_defaults(func=_plate)
+    c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
+    c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
+    c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")
+    c.add_argument("--target-ucs", type=float, default=17.6e6, help="Pa (paper: 17.6e6)")
+    c.add_argument("--E0", type=float, default=6.0e9, help="starting Young's modulus (Table 1)")
+    c.add_argument("--c0", type=float, default=50.0e6, help="Table 1 cohesion, scaled")
+    c.add_argument("--sigt0", type=float, default=23.0e6, help="Table 1 tensile strength, scaled")
+    c.add_argument("--phi", type=float, default=45.0, help="friction angle, kept (deg)")
+    c.add_argument("--tol", type=float, default=0.01, help="relative tolerance on both targets")
+    c.add_argument("--max-iter", type=int, default=8)
+    c.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    c.add_argument("--var", action="append", help="extra -var NAME=VALUE for the deck (e.g. dx=0.001)")
+    c.add_argument("--workdir", default="calibration")
+    c.add_argument("--json", help="write the result here")
+    c.set_defaults(func=_calibrate)
     args = p.parse_args(argv)
     return args.func(args)
 

@@ -80,3 +80,50 @@ def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> P
     fig.savefig(out, dpi=120)
     plt.close(fig)
     return out
+
+
+def stress_strain(tables, out: str | Path, labels=None, title: str | None = None) -> Path:
+    """Stress-strain curves (MPa against %) with the apparent-modulus fit and crack counts."""
+    from . import rock
+
+    fig, (ax, axc) = plt.subplots(1, 2, figsize=(10, 4))
+    labels = labels or [f"run {k + 1}" for k in range(len(tables))]
+    for k, (tab, lab) in enumerate(zip(tables, labels)):
+        r = rock.stress_strain(tab)
+        col = f"C{k}"
+        ax.plot(100 * tab["strain"], tab["stress"] / 1e6, col + "-",
+                label=f"{lab}: E_app {r.modulus / 1e9:.3g} GPa, UCS {r.ucs / 1e6:.4g} MPa")
+        e = np.linspace(0, r.strain_at_peak, 20)
+        ax.plot(100 * e, r.modulus * e / 1e6 + 0 * e, col + ":", lw=0.8)
+        axc.plot(100 * tab["strain"], tab["cracks_tensile"], col + "-", label=f"{lab} tensile")
+        axc.plot(100 * tab["strain"], tab["cracks_shear"], col + "--", label=f"{lab} shear")
+    ax.set_xlabel("axial strain (%)")
+    ax.set_ylabel("axial stress (MPa)")
+    ax.legend(fontsize=7)
+    axc.set_xlabel("axial strain (%)")
+    axc.set_ylabel("cracked particles")
+    axc.legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+def plate(tables, out: str | Path, labels=None, period: float | None = None) -> Path:
+    """Tip displacement of the oscillating plate against t / (theoretical period)."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    labels = labels or [f"run {k + 1}" for k in range(len(tables))]
+    for tab, lab in zip(tables, labels):
+        t = tab["time"] / period if period else tab["time"]
+        ax.plot(t, 1e3 * (tab["tip_y"] - tab["tip_y"][0]), label=lab)
+    ax.set_xlabel("t / T_theory" if period else "t (s)")
+    ax.set_ylabel("tip displacement (mm)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
