@@ -4,6 +4,8 @@
    fix ID group cdsph/load velocity vx vy vz normal x|y|z +|- area A
    fix ID group cdsph/load servo x|y|z +|- target sigma gain G vmax V area A [tol f] [hold N]
    [tangential fixed|free]: free leaves the tangential motion to the forces (frictionless face)
+   [ramp T]: velocity mode only, the prescribed velocity rises as (1 - cos(pi t/T))/2 over the
+   first T seconds after the fix is defined (no impact wave from a sudden start)
 
    The particles of the group are boundary particles of a sample (for example a platen of rock
    particles): after the pair forces are computed, their total force is the reaction of the sample
@@ -40,7 +42,8 @@ static int parse_dir(const char *s)
 
 FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(0), dir(-1), sign(1.0), target(0.0), gain(0.0), vmax(0.0), tol(0.01),
-    hold(100), held(0), stopped(0), area(0.0), slide(0), stress(0.0), disp(0.0), vnow(0.0)
+    hold(100), held(0), stopped(0), area(0.0), slide(0), stress(0.0), disp(0.0), vnow(0.0),
+    ramp(0.0), elapsed(0.0)
 {
   vel[0] = vel[1] = vel[2] = 0.0;
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix cdsph/load (velocity or servo)", error);
@@ -91,12 +94,17 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
     }
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
     if (strcmp(kw, "target") && strcmp(kw, "gain") && strcmp(kw, "vmax") && strcmp(kw, "area") &&
-        strcmp(kw, "tol") && strcmp(kw, "hold"))
+        strcmp(kw, "tol") && strcmp(kw, "hold") && strcmp(kw, "ramp"))
       error->all(FLERR,
                  "Fix cdsph/load: unknown keyword '{}', expected normal, tangential, target, gain, "
-                 "vmax, area, tol or hold",
+                 "vmax, area, tol, hold or ramp",
                  kw);
-    if (strcmp(kw, "hold") == 0) {
+    if (strcmp(kw, "ramp") == 0) {
+      if (mode != 0) error->all(FLERR, "Fix cdsph/load ramp: only with 'velocity'");
+      ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (ramp < 0.0)
+        error->all(FLERR, "Fix cdsph/load ramp: expected a duration >= 0 (s), got {}", arg[iarg + 1]);
+    } else if (strcmp(kw, "hold") == 0) {
       hold = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (hold < 1) error->all(FLERR, "Fix cdsph/load hold: expected steps >= 1, got {}", arg[iarg + 1]);
     } else {
@@ -157,6 +165,10 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
   stress = sign * fall / area;    // the sample pushes the face outwards when compressed
 
   double vset[3] = {vel[0], vel[1], vel[2]};
+  if (mode == 0 && ramp > 0.0 && elapsed < ramp) {
+    const double fr = 0.5 * (1.0 - cos(M_PI * elapsed / ramp));
+    for (int k = 0; k < 3; k++) vset[k] *= fr;
+  }
   if (mode == 1) {
     vset[0] = vset[1] = vset[2] = 0.0;
     if (!stopped) {
@@ -179,7 +191,10 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
       vest[i][k] = vset[k];
     }
   }
-  if (update->setupflag == 0) disp += vnow * update->dt;
+  if (update->setupflag == 0) {
+    disp += vnow * update->dt;
+    elapsed += update->dt;
+  }
 }
 
 double FixCDSPHLoad::compute_scalar()
@@ -196,11 +211,11 @@ double FixCDSPHLoad::compute_vector(int n)
 
 void FixCDSPHLoad::write_restart(FILE *fp)
 {
-  double list[4] = {disp, (double) held, (double) stopped, stress};
-  int size = 4 * sizeof(double);
+  double list[5] = {disp, (double) held, (double) stopped, stress, elapsed};
+  int size = 5 * sizeof(double);
   if (comm->me == 0) {
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
@@ -211,4 +226,5 @@ void FixCDSPHLoad::restart(char *buf)
   held = (int) list[1];
   stopped = (int) list[2];
   stress = list[3];
+  elapsed = list[4];
 }

@@ -39,6 +39,8 @@ class FixCDSPHLoad : public Fix {
   double stress;         // normal reaction stress on the group, compression positive (Pa)
   double disp;           // travel of the group along dir since the fix was defined (m)
   double vnow;           // current velocity along dir
+  double ramp;           // velocity mode: duration of the smooth start (s), 0 = none
+  double elapsed;        // time since the fix was defined (s)
 };
 
 }    // namespace LAMMPS_NS

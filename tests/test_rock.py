@@ -327,7 +327,7 @@ neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
 fix integrate all cdsph/integrate
 fix lbot bot cdsph/load velocity 0 0 0 normal y - area 0.0762 tangential free
-fix ltop top cdsph/load velocity 0 -0.5 0 normal y + area 0.0762 tangential free
+fix ltop top cdsph/load velocity 0 -0.5 0 normal y + area 0.0762 tangential free ramp 2.0e-4
 fix frac sample cdsph/fracture strength 1 50e6 45 23e6 weibull 20 77
 variable strain equal -f_ltop[2]/0.1524
 thermo_style custom step v_strain f_ltop
@@ -338,8 +338,8 @@ write_dump all custom {out}/b.dump id x y vx vy d2_S[1] d2_S[2] d2_S[4] modify s
 
 def test_rock_restart_mid_loading(tmp_path):
     """Mid-loading restart of the UCS sample: the rock pair's coefficients, the deviatoric stress,
-    the phases and the platen travel (fix cdsph/load's restart record) come back, and the state after
-    the restart equals the uninterrupted run's to round-off."""
+    the phases, the platen travel and its ramp clock (fix cdsph/load's restart record) come back,
+    and the state after the restart equals the uninterrupted run's to round-off."""
     (tmp_path / "a.in").write_text(RESTART_A.format(out=tmp_path))
     (tmp_path / "b.in").write_text(RESTART_B.format(out=tmp_path, skin=0.3 * 1.2 * 0.004))
     bench = ROOT / "lammps-inputs" / "benchmarks"
@@ -356,8 +356,12 @@ def test_rock_restart_mid_loading(tmp_path):
     e6, nu6, rho6 = 6.0e9, 0.28, 2650.0
     cp = np.sqrt((e6 / (3 * (1 - 2 * nu6)) + 4 / 3 * e6 / (2 * (1 + nu6))) / rho6)
     dt = 0.25 * 1.2 * 0.004 / cp
+    # the top platen starts with the scene's smooth ramp of 2e-4 s, (1 - cos(pi t/T))/2: the travel
+    # sums it step by step, across the restart (its clock is in the restart record)
+    t = dt * np.arange(800)
+    ramp = np.where(t < 2.0e-4, 0.5 * (1 - np.cos(np.pi * t / 2.0e-4)), 1.0)
     strain = io.read_log(tmp_path / "rb" / "log.lammps").thermo("v_strain")[-1]
-    assert abs(strain / (800 * dt * 0.5 / 0.1524) - 1) < 1e-6
+    assert abs(strain / (0.5 * dt * ramp.sum() / 0.1524) - 1) < 1e-6
 
 
 def test_homogeneous_ucs_is_mohr_coulomb(tmp_path):

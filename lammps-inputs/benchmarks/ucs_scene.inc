@@ -56,5 +56,9 @@ pair_style      sph/rock-damage kernel ${kernel} artstress 0.3 4
 pair_coeff      * * ${rho0} ${E} ${nu} ${h} beta1 1 beta2 2 dp ${dx}
 fix             integrate all cdsph/integrate
 variable        platen index free                 # free: frictionless platens; fixed: bonded
+# the top platen reaches v_load smoothly over the first ramp seconds (about two P-wave transits of
+# the sample): a sudden start sends a 2.2 MPa impact wave (rho c_p v) that rings through the test
+# and makes a brittle sample's peak jump with the crest on which its crack cascade starts
+variable        ramp index 2.0e-4
 fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${W} tangential ${platen}
-fix             ltop top cdsph/load velocity 0 -${v_load} 0 normal y + area ${W} tangential ${platen}
+fix             ltop top cdsph/load velocity 0 -${v_load} 0 normal y + area ${W} tangential ${platen} ramp ${ramp}

@@ -176,6 +176,7 @@ def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float
     extra.setdefault("dt_out", 1.0e-6)    # peak resolved to about 0.1% of its value
     E, s = E0, target_ucs / (2 * c0 * math.cos(math.radians(phi)) / (1 - math.sin(math.radians(phi))))
     hist = []
+    lo = hi = None    # strength factors known to give a UCS below / above the target
     v_load = float(extra.get("v_load", 0.5))
     H = 0.1524
     for it in range(1, max_iter + 1):
@@ -193,19 +194,31 @@ def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float
             return Calibration(E, s * c0, s * sigt0, phi, r.modulus, r.ucs, target_modulus,
                                target_ucs, it, True, hist)
         # E: the response is linear elastic, rescale by target/measured. s: UCS ~ s^b with b
-        # fitted (log-log least squares) to all runs so far, clamped to [0.5, 2]; b = 1 to start.
-        # A run's UCS carries some noise (the moment the first crack cascades), so the fit over
-        # all runs steadies the steps.
+        # fitted (log-log least squares) to the runs so far, clamped to [0.5, 2], b = 1 to start,
+        # kept inside the bracket [s_lo, s_hi] of runs below and above the target UCS (bisection
+        # when the step leaves its middle 80%). The UCS of a dynamically loaded brittle sample
+        # jumps where the crack cascade moves from one stress-wave crest to the next; bisection
+        # then closes in on the jump and the result says how close it got.
         E = E * target_modulus / r.modulus
+        if r.ucs < target_ucs:
+            lo = s if lo is None else max(lo, s)
+        else:
+            hi = s if hi is None else min(hi, s)
         b = 1.0
         ls = np.log([h["s"] for h in hist])
         if np.ptp(ls) > 1e-3:
             b = float(np.polyfit(ls, np.log([h["ucs"] for h in hist]), 1)[0])
             b = min(max(b, 0.5), 2.0)
-        s = s * (target_ucs / r.ucs) ** (1.0 / b)
-    last = hist[-1]
-    return Calibration(last["E"], last["c"], last["sigt"], phi, last["modulus"], last["ucs"],
-                       target_modulus, target_ucs, max_iter, False, hist)
+        s_new = s * (target_ucs / r.ucs) ** (1.0 / b)
+        if lo is not None and hi is not None:
+            if hi / lo - 1 < 1e-4:
+                break
+            if not (lo + 0.1 * (hi - lo) < s_new < hi - 0.1 * (hi - lo)):
+                s_new = 0.5 * (lo + hi)
+        s = s_new
+    best = min(hist, key=lambda h: abs(h["ucs"] / target_ucs - 1) + abs(h["modulus"] / target_modulus - 1))
+    return Calibration(best["E"], best["c"], best["sigt"], phi, best["modulus"], best["ucs"],
+                       target_modulus, target_ucs, len(hist), False, hist)
 
 
 def write_calibration(cal: Calibration, path: str | Path) -> Path:
