@@ -158,6 +158,7 @@ void FixCDSPHFracture::init()
   int dim = 0;
   K = (double *) rock->extract("K", dim);
   rho0 = (double *) rock->extract("rho0", dim);
+  if (smooth) *((int *) rock->extract("smooth_request", dim)) = 1;
 }
 
 /* ----------------------------------------------------------------------

@@ -35,6 +35,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace CDSPH;
@@ -76,6 +77,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   npairs = maxpairs = 0;
   commflag = COMM_S;
   bcorr = nullptr;
+  smooth_wanted = 0;
   comm_forward = 6;
   comm_reverse = NACC;
 }
@@ -234,30 +236,58 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     const int t = type[i];
     add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
   }
-  for (int n = 0; n < npairs; n++) {
-    const RockPair &p = pairs[n];
-    const int i = p.i, j = p.j;
-    const double *d = p.d;
-    const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-    const double vi = vol[j], vj = vol[i];
-    const double wk = wfac[type[i]][type[j]] * p.w;
-    const double F = p.F;
-    double t[9];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) t[3 * a + b] = dv[a] * d[b] * F;    // (v_b - v_a)^a (grad W)^b
-    const double aa[6] = {-d[0] * d[0] * F, -d[1] * d[1] * F, -d[2] * d[2] * F,
-                          -d[0] * d[1] * F, -d[0] * d[2] * F, -d[1] * d[2] * F};
-    double *oi = acc[i];
-    for (int k = 0; k < 9; k++) oi[k] += vi * t[k];
-    for (int k = 0; k < 6; k++) oi[9 + k] += vi * aa[k];
-    add_sigma(oi, cauchy[j], wk * vi);
-    if (pair_j || j < nlocal) {
-      double *oj = acc[j];
-      for (int k = 0; k < 9; k++) oj[k] += vj * t[k];
-      for (int k = 0; k < 6; k++) oj[9 + k] += vj * aa[k];
-      add_sigma(oj, cauchy[i], wk * vj);
+  // ND = 2: no z components (d_z = v_z = 0, and with them L, A and the xz, yz stresses)
+  const bool smooth = smooth_wanted != 0;
+  auto pass1 = [&](auto ndc) {
+    constexpr int ND = decltype(ndc)::value;
+    for (int n = 0; n < npairs; n++) {
+      const RockPair &p = pairs[n];
+      const int i = p.i, j = p.j;
+      const double *d = p.d;
+      const double F = p.F;
+      const double vi = vol[j], vj = vol[i];
+      double dvF[3];
+      for (int a = 0; a < ND; a++) dvF[a] = (v[j][a] - v[i][a]) * F;
+      double *oi = acc[i];
+      double *oj = (pair_j || j < nlocal) ? acc[j] : nullptr;
+      for (int a = 0; a < ND; a++)
+        for (int b = 0; b < ND; b++) {
+          const double t = dvF[a] * d[b];    // (v_b - v_a)^a (grad W)^b
+          oi[3 * a + b] += vi * t;
+          if (oj) oj[3 * a + b] += vj * t;
+        }
+      // A = sum_b V_b (x_b - x_a) (x) grad_a W = -sum_b V_b F d (x) d (symmetric)
+      const double a0 = -d[0] * d[0] * F, a1 = -d[1] * d[1] * F, a3 = -d[0] * d[1] * F;
+      oi[9] += vi * a0;
+      oi[10] += vi * a1;
+      oi[12] += vi * a3;
+      if (oj) {
+        oj[9] += vj * a0;
+        oj[10] += vj * a1;
+        oj[12] += vj * a3;
+      }
+      if (ND == 3) {
+        const double a2 = -d[2] * d[2] * F, a4 = -d[0] * d[2] * F, a5 = -d[1] * d[2] * F;
+        oi[11] += vi * a2;
+        oi[13] += vi * a4;
+        oi[14] += vi * a5;
+        if (oj) {
+          oj[11] += vj * a2;
+          oj[13] += vj * a4;
+          oj[14] += vj * a5;
+        }
+      }
+      if (smooth) {
+        const double wk = wfac[type[i]][type[j]] * p.w;
+        add_sigma(oi, cauchy[j], wk * vi);
+        if (oj) add_sigma(oj, cauchy[i], wk * vj);
+      }
     }
-  }
+  };
+  if (dim == 2)
+    pass1(std::integral_constant<int, 2>{});
+  else
+    pass1(std::integral_constant<int, 3>{});
   if (newton_pair) comm->reverse_comm(this, NACC);
 
   // stress rate (Jaumann) of local rock; with the gradient correction L = L_raw A^-1 and the
@@ -337,6 +367,8 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
 
   // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
   const bool art4 = (art_n == 4.0);
+  auto pass2 = [&](auto ndc) {
+  constexpr int ND = decltype(ndc)::value;
   for (int n = 0; n < npairs; n++) {
     const RockPair &p = pairs[n];
     const int i = p.i, j = p.j;
@@ -345,8 +377,8 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     const double F = p.F;
     const double mi = rmass ? rmass[i] : mass[itype];
     const double mj = rmass ? rmass[j] : mass[jtype];
-    const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-    const double vdotr = dv[0] * d[0] + dv[1] * d[1] + dv[2] * d[2];
+    double vdotr = 0.0;
+    for (int a = 0; a < ND; a++) vdotr += (v[i][a] - v[j][a]) * d[a];
     double pv = 0.0;
     if (vdotr < 0.0) {
       const double hij = h[itype][jtype];
@@ -372,32 +404,57 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     if (correct) {
       // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
       const double *ba = bcorr[i], *bb = bcorr[j];
-      const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
-                            ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
-                            ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
-      const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
-                            bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
-                            bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
       double t[6];
-      for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
-      t[0] -= pv;
-      t[1] -= pv;
-      t[2] -= pv;
-      fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
-                    sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
-      fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
-                    sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
-      fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
-                    sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
+      if (ND == 2) {    // t_zz, t_xz, t_yz do not enter the in-plane force
+        t[0] = (ra[0] + rb[0]) * fn - pv;
+        t[1] = (ra[1] + rb[1]) * fn - pv;
+        t[3] = (ra[3] + rb[3]) * fn;
+      } else {
+        for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
+        t[0] -= pv;
+        t[1] -= pv;
+        t[2] -= pv;
+      }
+      if (ND == 2) {
+        const double ga0 = ba[0] * d[0] + ba[3] * d[1], ga1 = ba[3] * d[0] + ba[1] * d[1];
+        const double gb0 = bb[0] * d[0] + bb[3] * d[1], gb1 = bb[3] * d[0] + bb[1] * d[1];
+        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + sa[0] * ga0 + sa[3] * ga1 + sb[0] * gb0 +
+                      sb[3] * gb1);
+        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + sa[3] * ga0 + sa[1] * ga1 + sb[3] * gb0 +
+                      sb[1] * gb1);
+        fz = 0.0;
+      } else {
+        const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
+                              ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
+                              ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
+        const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
+                              bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
+                              bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
+        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
+                      sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
+        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
+                      sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
+        fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
+                      sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
+      }
     } else {
-      double t[6];
-      for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
-      t[0] -= pv;
-      t[1] -= pv;
-      t[2] -= pv;
-      fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
-      fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
-      fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
+      if (ND == 2) {
+        const double t0 = sa[0] + sb[0] + (ra[0] + rb[0]) * fn - pv;
+        const double t1 = sa[1] + sb[1] + (ra[1] + rb[1]) * fn - pv;
+        const double t3 = sa[3] + sb[3] + (ra[3] + rb[3]) * fn;
+        fx = mimjF * (t0 * d[0] + t3 * d[1]);
+        fy = mimjF * (t3 * d[0] + t1 * d[1]);
+        fz = 0.0;
+      } else {
+        double t[6];
+        for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
+        t[0] -= pv;
+        t[1] -= pv;
+        t[2] -= pv;
+        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
+        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
+        fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
+      }
     }
     f[i][0] += fx;
     f[i][1] += fy;
@@ -411,6 +468,11 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     }
     if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
   }
+  };
+  if (dim == 2)
+    pass2(std::integral_constant<int, 2>{});
+  else
+    pass2(std::integral_constant<int, 3>{});
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -760,6 +822,10 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
   if (strcmp(str, "rho0") == 0) return (void *) rho0;
   if (strcmp(str, "c0") == 0) return (void *) cp;    // speed check of fix cdsph/integrate
   if (strcmp(str, "K") == 0) return (void *) K;
+  if (strcmp(str, "smooth_request") == 0) {    // fix cdsph/fracture smooth yes sets it to 1
+    dim = 0;
+    return (void *) &smooth_wanted;
+  }
   if (strcmp(str, "G") == 0) return (void *) G;
   return nullptr;
 }

@@ -62,6 +62,7 @@ class PairSPHRockDamage : public Pair {
   double *vol;        // m / rho
   double **bcorr;     // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
   int commflag;
+  int smooth_wanted;    // 1: accumulate the smoothed stress (fix cdsph/fracture smooth yes)
 
   struct RockPair {
     int i, j;
