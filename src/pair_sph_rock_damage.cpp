@@ -514,17 +514,19 @@ void PairSPHRockDamage::artificial_stress(const double *c, double ir2, double *r
     const double half = 0.5 * (c[0] - c[1]);
     const double rad = sqrt(half * half + c[3] * c[3]);
     const double l1 = mean + rad, l2 = mean - rad;
-    double cs = 1.0, sn = 0.0;    // eigenvector of l1: (cs, sn); of l2: (-sn, cs)
-    if (rad > 0.0) {
-      const double th = 0.5 * atan2(c[3], half);
-      cs = cos(th);
-      sn = sin(th);
-    }
     const double r1 = (l1 > 0.0) ? e * l1 : 0.0;
     const double r2 = (l2 > 0.0) ? e * l2 : 0.0;
-    r[0] = r1 * cs * cs + r2 * sn * sn;
-    r[1] = r1 * sn * sn + r2 * cs * cs;
-    r[3] = (r1 - r2) * cs * sn;
+    // R = r2 I + (r1 - r2) P1 with the projector P1 = (M - l2 I) / (l1 - l2) on l1's eigenvector
+    // (no trigonometry); a double eigenvalue has r1 = r2 and R = r1 I
+    if (rad > 0.0 && r1 != r2) {
+      const double q = (r1 - r2) / (2.0 * rad);
+      r[0] = r2 + q * (c[0] - l2);
+      r[1] = r2 + q * (c[1] - l2);
+      r[3] = q * c[3];
+    } else {
+      r[0] = r[1] = r1;
+      r[3] = 0.0;
+    }
     r[2] = (c[2] > 0.0) ? e * c[2] : 0.0;
     r[4] = r[5] = 0.0;
     return;
