@@ -195,11 +195,11 @@ def test_intact_ranks_agree(intact):
 
 def test_calibrate_reaches_targets(tmp_path):
     """cdsph calibrate on the intact sample at its default dx = 2 mm, from Table 1 (E 6 GPa,
-    c 50 MPa, sigma_t 23 MPa): it converges to the targets within its 1% tolerance (6 runs,
-    about a minute), and a fresh run of the deck with the reported parameters reproduces them
-    within 2% (issue 3's target). At dx = 4 mm the UCS jumps from -3.4% to +4.5% of the target
-    between c = 5.12 and 5.16 MPa (the crack cascade moves to the next stress-wave crest), so no
-    strength reaches 2% there: the calibration reports its best run as not converged."""
+    c 50 MPa, sigma_t 23 MPa): it converges to the targets within its 1% tolerance (2 runs
+    measured), and a fresh run of the deck with the reported parameters reproduces them
+    within 2% (issue 3's target). Without the platen ramp (-var ramp 0) the UCS jumps by 5-8%
+    between nearby strengths (the crack cascade moves to the next stress-wave crest) and no
+    strength reaches 2%; then the calibration reports its best run as not converged."""
     cal = rock.calibrate(BENCH / "ucs_intact.in", 6.12e9, 17.6e6, tmp_path, max_iter=10)
     assert cal.converged, cal.history
     assert cal.c < 50e6 / 3    # the Table 1 strengths are far too high for the paper's response
