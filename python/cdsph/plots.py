@@ -13,6 +13,14 @@ import numpy as np  # noqa: E402
 from . import metrics, reference  # noqa: E402
 
 
+def _save(fig, out: str | Path) -> Path:
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
 def dam_break(ours, a: float, out: str | Path, stock=None, title: str | None = None) -> Path:
     """Surge front Z = x/a against T = t sqrt(2g/a): ours, stock and the experiments."""
     fig, (ax, axh) = plt.subplots(1, 2, figsize=(10, 4))
@@ -37,11 +45,7 @@ def dam_break(ours, a: float, out: str | Path, stock=None, title: str | None = N
     axh.legend(fontsize=8)
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
-    out = Path(out)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> Path:
@@ -75,11 +79,7 @@ def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> P
         ax2.set_xlabel("depth (m)")
         ax2.set_ylabel("P - P_exact (Pa), water particles")
         ax2.legend(fontsize=8, markerscale=6)
-    fig.tight_layout()
-    out = Path(out)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def stress_strain(tables, out: str | Path, labels=None, title: str | None = None) -> Path:
@@ -105,11 +105,7 @@ def stress_strain(tables, out: str | Path, labels=None, title: str | None = None
     axc.legend(fontsize=7)
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
-    out = Path(out)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
 
 
 def plate(tables, out: str | Path, labels=None, period: float | None = None) -> Path:
@@ -122,8 +118,4 @@ def plate(tables, out: str | Path, labels=None, period: float | None = None) -> 
     ax.set_xlabel("t / T_theory" if period else "t (s)")
     ax.set_ylabel("tip displacement (mm)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    out = Path(out)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return _save(fig, out)
