@@ -178,7 +178,8 @@ def test_intact_sample_reproduces_paper(intact):
 def test_intact_ranks_agree(intact):
     """1, 2 and 3 ranks: to round-off (1e-10 of the peak stress) before the first crack; after it,
     a threshold decision can flip on round-off and then cascade, so the stated tolerance there is
-    0.5% on the UCS and 2% on the final crack counts (measured: stress within 6e-12 of the peak, identical crack counts)."""
+    0.5% on the UCS and 2% on the final crack counts (measured: stress within 6e-12 of the
+    peak, identical crack counts)."""
     a = intact[1]
     cracks = a["cracks_tensile"] + a["cracks_shear"]
     k = int(np.argmax(cracks > 0))
