@@ -231,13 +231,14 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     o[20] += wv * c[5];
     o[21] += wv;
   };
-  for (int i = 0; i < nlocal; i++) {
-    if (phase[i] != ROCK) continue;
-    const int t = type[i];
-    add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
-  }
-  // ND = 2: no z components (d_z = v_z = 0, and with them L, A and the xz, yz stresses)
   const bool smooth = smooth_wanted != 0;
+  if (smooth)
+    for (int i = 0; i < nlocal; i++) {
+      if (phase[i] != ROCK) continue;
+      const int t = type[i];
+      add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
+    }
+  // ND = 2: no z components (d_z = v_z = 0, and with them L, A and the xz, yz stresses)
   auto pass1 = [&](auto ndc) {
     constexpr int ND = decltype(ndc)::value;
     for (int n = 0; n < npairs; n++) {

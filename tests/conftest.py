@@ -18,6 +18,26 @@ def pytest_configure(config):
     config.addinivalue_line("markers", "slow: paper-resolution or sweep runs (pytest -m slow)")
 
 
+# a 20 x 20 square of intact rock particles (dx 1 cm, mass 0.25 kg) in 2D; format with state=
+# the path of lammps-inputs/cdsph_state.inc
+ROCK_BLOCK_2D = """
+units si
+dimension 2
+atom_style sph
+boundary f f p
+atom_modify map array
+region box block -0.2 0.2 -0.2 0.2 -0.5 0.5 units box
+create_box 1 box
+lattice sq 0.01 origin 0.5 0.5 0.0
+region blk block -0.1 0.1 -0.1 0.1 INF INF units box
+create_atoms 1 region blk
+mass 1 0.25
+reset_atoms id sort yes
+include {state}
+set type 1 i_phase 1
+"""
+
+
 def mpi_env():
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")

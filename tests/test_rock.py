@@ -9,7 +9,7 @@ import pytest
 
 from cdsph import io
 
-from conftest import ROOT, assert_lammps_error, run_lmp
+from conftest import ROCK_BLOCK_2D, ROOT, assert_lammps_error, run_lmp
 
 E, NU, RHO0 = 1.0e9, 0.25, 2500.0
 G = E / (2 * (1 + NU))
@@ -150,21 +150,7 @@ def test_bad_rock_input_gives_named_error(tmp_path, cmds, expected):
 
 # ---------------------------------------------------------------------------- fracture switch
 
-FRACTURE = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-region box block -0.2 0.2 -0.2 0.2 -0.5 0.5 units box
-create_box 1 box
-lattice sq 0.01 origin 0.5 0.5 0
-region blk block -0.1 0.1 -0.1 0.1 INF INF units box
-create_atoms 1 region blk
-mass 1 0.25
-reset_atoms id sort yes
-include {state}
-set type 1 i_phase 1
+FRACTURE = ROCK_BLOCK_2D + """
 set type 1 sph/rho {rho}
 set type 1 d2_S[1] {sxx}
 set type 1 d2_S[2] {syy}

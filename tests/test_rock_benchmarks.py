@@ -9,7 +9,7 @@ import pytest
 
 from cdsph import io, rock
 
-from conftest import BENCH, ROOT, run_lmp
+from conftest import BENCH, ROCK_BLOCK_2D, ROOT, run_lmp
 
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 
@@ -213,21 +213,7 @@ def test_calibrate_reaches_targets(tmp_path):
 
 # ---------------------------------------------------------------------------- DPs drop out
 
-DROP = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-region box block -0.2 0.2 -0.2 0.2 -0.5 0.5 units box
-create_box 1 box
-lattice sq 0.01 origin 0.5 0.5 0.0
-region blk block -0.1 0.1 -0.1 0.1 INF INF units box
-create_atoms 1 region blk
-mass 1 0.25
-reset_atoms id sort yes
-include {state}
-set type 1 i_phase 1
+DROP = ROCK_BLOCK_2D + """
 set type 1 sph/rho 2500
 set type 1 d_rho0 2500
 velocity all create 1.0e20 4928459 mom yes rot no dist gaussian loop geom
