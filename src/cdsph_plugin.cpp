@@ -15,6 +15,7 @@
 #include "fix_cdsph_fracture.h"
 #include "fix_cdsph_integrate.h"
 #include "fix_cdsph_load.h"
+#include "pair_sph_dp_contact.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
 
@@ -28,6 +29,11 @@ static Pair *fluid_lj_creator(LAMMPS *lmp)
 static Pair *rock_damage_creator(LAMMPS *lmp)
 {
   return new PairSPHRockDamage(lmp);
+}
+
+static Pair *dp_contact_creator(LAMMPS *lmp)
+{
+  return new PairSPHDPContact(lmp);
 }
 
 static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
@@ -67,6 +73,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/rock-damage";
   plugin.info = "CDSPH SPH rock (elastic core: Jaumann stress, artificial stress)";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &rock_damage_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "sph/dp-contact";
+  plugin.info = "CDSPH contact of discontinuous particles (Coulomb friction, shear history)";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &dp_contact_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

@@ -34,11 +34,12 @@ using namespace CDSPH;
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0), c0(nullptr),
-    check_every(1), fluid(nullptr)
+    check_every(1), fluid(nullptr), vest_ready(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
   time_integrate = 1;
+  restart_global = 1;    // a restart keeps vest (atom_style sph stores it): no reset at setup
 
   int iarg = 3;
   while (iarg < narg) {
@@ -111,6 +112,23 @@ void FixCDSPHIntegrate::init()
 
 /* ---------------------------------------------------------------------- */
 
+void FixCDSPHIntegrate::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    int n = sizeof(double);    // bytes
+    double flag = 1.0;
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(&flag, sizeof(double), 1, fp);
+  }
+}
+
+void FixCDSPHIntegrate::restart(char *)
+{
+  vest_ready = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixCDSPHIntegrate::reset_dt()
 {
   dtv = update->dt;
@@ -126,13 +144,20 @@ void FixCDSPHIntegrate::setup_pre_force(int /*vflag*/)
   const int *mask = atom->mask;
   const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
+  // vest = v at the first setup only: later runs and restarts continue with the vest of the last
+  // step, so that run N + run N (or a restart between them) equals run 2N
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (phase[i] == BOUNDARY) v[i][0] = v[i][1] = v[i][2] = 0.0;
-    vest[i][0] = v[i][0];
-    vest[i][1] = v[i][1];
-    vest[i][2] = v[i][2];
+    if (phase[i] == BOUNDARY) {
+      v[i][0] = v[i][1] = v[i][2] = 0.0;
+      vest[i][0] = vest[i][1] = vest[i][2] = 0.0;
+    } else if (!vest_ready) {
+      vest[i][0] = v[i][0];
+      vest[i][1] = v[i][1];
+      vest[i][2] = v[i][2];
+    }
   }
+  vest_ready = 1;
   // ghosts were sent before this point (Verlet::setup does borders first): send vest again so
   // that the setup force call sees the same vest on every rank
   comm->forward_comm();

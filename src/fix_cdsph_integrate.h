@@ -25,6 +25,8 @@ class FixCDSPHIntegrate : public Fix {
   void initial_integrate(int) override;
   void final_integrate() override;
   void reset_dt() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
  protected:
   double dtv, dtf;
@@ -35,6 +37,7 @@ class FixCDSPHIntegrate : public Fix {
   double *c0;          // per-type sound speed from the pair style (vmax_mode 1)
   int check_every;
   class PairSPHFluidLJ *fluid;    // source of the XSPH correction, if any
+  int vest_ready;    // 0 until the first setup (or a restart) has given vest its values
 
   void check_state();
 };

@@ -64,6 +64,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   kernel = CUBIC;
   art_eps = 0.3;
   art_n = 4.0;
+  art_form = ART_MONAGHAN;
   correct = 1;
   rho0 = K = G = cp = E = nu = nullptr;
   h = beta1 = beta2 = dp = cut = nullptr;
@@ -368,6 +369,7 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
 
   // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
   const bool art4 = (art_n == 4.0);
+  const bool art_excess = (art_form == ART_EXCESS);
   auto pass2 = [&](auto ndc) {
   constexpr int ND = decltype(ndc)::value;
   for (int n = 0; n < npairs; n++) {
@@ -397,6 +399,9 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
         fn = q2 * q2;
       } else
         fn = pow(q, art_n);
+      // excess form: only the part of f^n above its value at the initial spacing, so that the
+      // term vanishes on the undisturbed lattice and does not change the resolved stiffness
+      if (art_excess) fn = (fn > 1.0) ? fn - 1.0 : 0.0;
     }
     // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
     const double *sa = srho[i], *sb = srho[j], *ra = rart[i], *rb = rart[j];
@@ -580,7 +585,7 @@ void PairSPHRockDamage::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph/rock-damage [kernel cubic|wendland] [artstress eps n]
+   pair_style sph/rock-damage [kernel cubic|wendland] [artstress eps n] [artform monaghan|excess]
                               [gradient corrected|standard]
 ------------------------------------------------------------------------- */
 
@@ -589,6 +594,7 @@ void PairSPHRockDamage::settings(int narg, char **arg)
   kernel = CUBIC;
   art_eps = 0.3;
   art_n = 4.0;
+  art_form = ART_MONAGHAN;
   correct = 1;
   int iarg = 0;
   while (iarg < narg) {
@@ -614,6 +620,17 @@ void PairSPHRockDamage::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sph/rock-damage artstress: expected exponent n > 0, got {}",
                    arg[iarg + 2]);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "artform") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage artform", error);
+      if (strcmp(arg[iarg + 1], "monaghan") == 0)
+        art_form = ART_MONAGHAN;
+      else if (strcmp(arg[iarg + 1], "excess") == 0)
+        art_form = ART_EXCESS;
+      else
+        error->all(FLERR,
+                   "Pair style sph/rock-damage artform: expected 'monaghan' or 'excess', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "gradient") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage gradient", error);
@@ -628,8 +645,8 @@ void PairSPHRockDamage::settings(int narg, char **arg)
       iarg += 2;
     } else
       error->all(FLERR,
-                 "Pair style sph/rock-damage: unknown keyword '{}', expected kernel, artstress or "
-                 "gradient",
+                 "Pair style sph/rock-damage: unknown keyword '{}', expected kernel, artstress, "
+                 "artform or gradient",
                  arg[iarg]);
   }
 }
@@ -730,11 +747,12 @@ void PairSPHRockDamage::init_style()
       }
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(lmp,
-                   "  sph/rock-damage: kernel {}, artificial stress eps {} n {}, {} velocity "
+                   "  sph/rock-damage: kernel {}, artificial stress eps {} n {} ({}), {} velocity "
                    "gradient; {} strain; Courant limit 0.25 h/c_p = {:.6g} s\n",
-                   kernel_name(kernel), art_eps, art_n, correct ? "corrected" : "standard",
+                   kernel_name(kernel), art_eps, art_n,
+                   art_form == ART_EXCESS ? "excess" : "monaghan", correct ? "corrected" : "standard",
                    domain->dimension == 2 ? "plane" : "3D", dtmax);
-    if (update->dt > dtmax)
+    if (update->dt > dtmax * (1.0 + 1.0e-6))    // not on the last digit of a deck's own formula
       error->warning(FLERR,
                      "Pair style sph/rock-damage: timestep {} s exceeds the Courant limit "
                      "0.25 h/c_p = {:.6g} s",
@@ -768,19 +786,20 @@ double PairSPHRockDamage::init_one(int i, int j)
 
 void PairSPHRockDamage::write_restart_settings(FILE *fp)
 {
-  double s[4] = {(double) kernel, art_eps, art_n, (double) correct};
-  fwrite(s, sizeof(double), 4, fp);
+  double s[5] = {(double) kernel, art_eps, art_n, (double) correct, (double) art_form};
+  fwrite(s, sizeof(double), 5, fp);
 }
 
 void PairSPHRockDamage::read_restart_settings(FILE *fp)
 {
-  double s[4];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 4, fp, nullptr, error);
-  MPI_Bcast(s, 4, MPI_DOUBLE, 0, world);
+  double s[5];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 5, fp, nullptr, error);
+  MPI_Bcast(s, 5, MPI_DOUBLE, 0, world);
   kernel = (int) s[0];
   art_eps = s[1];
   art_n = s[2];
   correct = (int) s[3];
+  art_form = (int) s[4];
 }
 
 void PairSPHRockDamage::write_restart(FILE *fp)

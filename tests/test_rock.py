@@ -132,6 +132,8 @@ create_box 1 box
     ("pair_style sph/rock-damage artstress 0.3",
      "Illegal pair_style sph/rock-damage artstress (eps n) command: missing argument"),
     ("pair_style sph/rock-damage artstress 2 4", "artstress: expected epsilon in [0,1] (0 off), got 2"),
+    ("pair_style sph/rock-damage artform lattice",
+     "Pair style sph/rock-damage artform: expected 'monaghan' or 'excess', got 'lattice'"),
     ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.5 0.01",
      "Pair coeff sph/rock-damage: Poisson ratio nu must be in (-1, 0.5), got 0.5"),
     ("pair_style sph/rock-damage\npair_coeff * * 2500 -1e9 0.25 0.01",

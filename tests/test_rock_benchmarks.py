@@ -19,37 +19,53 @@ STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 @pytest.fixture(scope="module")
 def plate(tmp_path_factory):
     d = tmp_path_factory.mktemp("plate")
-    run_lmp(BENCH / "oscillating_plate.in", d, {"out": d / "plate"})
+    run_lmp(BENCH / "oscillating_plate.in", d, {"out": d / "plate", "dx": 0.002})
     return io.read_dat(d / "plate.dat")
 
 
 def test_plate_period_is_thin_plate_theory(plate):
-    """Default deck (dx = H/10, vf = 0.01, 0.4 s = 1.6 periods). Thin-plate theory: 0.2541 s.
-    Measured +9.9% at H/10 (+20.9% with the paper's uncorrected gradient, -var gradient standard),
-    +6.2% at H/20 and +24% at H/5: first-order convergence towards theory plus the 0.7% that
-    Timoshenko's shear and rotary-inertia corrections add for H/L = 0.1
-    (bench/plate_convergence.py). Issue 3's 3% target is NOT met at a resolution the default suite
-    can afford; this test holds the measured H/10 value to 12% so that a regression shows, and
-    test_plate_converges (slow) holds H/20 to 8%."""
+    """The deck at H/10 (dx 2 mm, vf = 0.01, 0.4 s = 1.6 periods; its default is H/20, see
+    test_plate_within_3_percent). Thin-plate theory: 0.2541 s. Measured +5.8% at H/10 and +2.4% at
+    H/20 with the excess artificial stress (bench/plate_convergence.py): the error halves or better
+    per refinement, as the surface rows' missing neighbours (first order in dx/H) predict. 8% holds
+    the H/10 value with room for timing noise of the zero crossings (0.3%) and would catch a return
+    to Monaghan's form (+9.9%)."""
     T = plate.header_value("period")
     assert abs(T / rock.plate_theory() - 1) < 1e-4    # the deck prints the theory we test against
     o = rock.oscillation(plate["time"], plate["tip_y"])
     assert o.nperiods >= 1.0
-    assert 0.0 < o.period / T - 1 < 0.12, o
-    # a soft plate swings further: amplitude vf c0 / omega_SPH, so within 15% of the linear
-    # theory's 23.06 mm at +10% period
-    assert abs(o.amplitude / plate.header_value("vf*c0/omega") - 1) < 0.15, o
+    assert 0.0 < o.period / T - 1 < 0.08, o
+    # a soft plate swings further: amplitude vf c0 / omega_SPH, so within 10% of the linear
+    # theory's 23.06 mm at +6% period
+    assert abs(o.amplitude / plate.header_value("vf*c0/omega") - 1) < 0.10, o
+
+
+def test_excess_artificial_stress_removes_lattice_softening(plate, tmp_path):
+    """Monaghan's f^n is 1 at the lattice spacing, so his artificial stress adds -eps*phi*sigma
+    to the resolved tensile stress (phi = 0.504 for the cubic kernel at h = 1.2 dx): 15% softer in
+    tension at eps 0.3, +4.2% on the period by the bimodular-beam formula. The excess form
+    max(f^n - 1, 0) removes that part; at H/10 the two differ by 4.1 points (+9.9% vs +5.8%).
+    A 3-point margin is the bound: more than the 0.3% crossing-time noise, less than the
+    predicted 4.2."""
+    run_lmp(BENCH / "oscillating_plate.in", tmp_path, {"out": tmp_path / "m", "dx": 0.002,
+                                                      "t_end": 0.3, "art": 0.3,
+                                                      "artform": "monaghan"})
+    tab = io.read_dat(tmp_path / "m.dat")
+    T = rock.plate_theory()
+    err_monaghan = rock.oscillation(tab["time"], tab["tip_y"]).period / T - 1
+    err_excess = rock.oscillation(plate["time"], plate["tip_y"]).period / T - 1
+    assert err_monaghan - err_excess > 0.03, (err_monaghan, err_excess)
 
 
 @pytest.mark.slow
-def test_plate_converges(tmp_path):
-    """H/20 (4080 particles, about 6 minutes): the period error falls from +9.9% (H/10) to
-    +6.2%; 8% is the bound."""
-    run_lmp(BENCH / "oscillating_plate.in", tmp_path, {"out": tmp_path / "p", "dx": 0.001,
-                                                      "t_end": 0.3})
+def test_plate_within_3_percent(tmp_path):
+    """The deck's default H/20 (4080 particles, about 3.5 minutes on one core): issue 3's target,
+    the period within 3% of thin-plate theory (measured +2.4%; Timoshenko's shear and rotary
+    inertia alone add 0.7% for H/L = 0.1, so 3% leaves under 2 points for the SPH error)."""
+    run_lmp(BENCH / "oscillating_plate.in", tmp_path, {"out": tmp_path / "p", "t_end": 0.3})
     tab = io.read_dat(tmp_path / "p.dat")
     o = rock.oscillation(tab["time"], tab["tip_y"])
-    assert 0.0 < o.period / tab.header_value("period") - 1 < 0.08, o
+    assert 0.0 < o.period / tab.header_value("period") - 1 < 0.03, o
 
 
 def test_plate_stays_bounded(plate):

@@ -112,6 +112,48 @@ def _calibrate(args) -> int:
     return 0 if cal.converged else 1
 
 
+def _slide(args) -> int:
+    from . import contact
+
+    tabs = [io.read_dat(f) for f in args.dat]
+    for f, tab in zip(args.dat, tabs):
+        a = contact.coulomb_acceleration(args.angle, args.mu)
+        if a <= 0.0:
+            st = contact.stick(tab)
+            print(f"slide {f}: sticks (tan {args.angle:g} <= mu {args.mu:g}): total slip "
+                  f"{1e3 * st.travel:.3g} mm, after {st.t_settle:g} s {1e6 * st.late_travel:.3g} um, "
+                  f"max speed {1e3 * st.late_speed:.3g} mm/s")
+            continue
+        s = contact.slide(tab, args.angle, args.mu)
+        print(f"slide {f}: acceleration {s.acceleration:.5g} m/s2 ({100 * s.acceleration_error:+.2f}% "
+              f"of Coulomb {s.analytic:.5g}); max |v - a t|/(a t) {100 * s.max_rel_error:.2f}% "
+              f"after {s.t_min:g} s; travel {s.travel:.4g} m")
+    if args.output and contact.coulomb_acceleration(args.angle, args.mu) > 0:
+        from . import plots
+
+        print("wrote", plots.slide(tabs, args.output, args.angle, args.mu, labels=args.dat))
+    return 0
+
+
+def _drop(args) -> int:
+    from . import contact
+
+    tab = io.read_dat(args.dat)
+    r = contact.rebound(tab)
+    print(f"drop {args.dat}: apex {1e3 * r.apex:.4g} mm of {1e3 * r.drop:.4g} mm, restitution "
+          f"{r.restitution:.4f}; (ke + pe) never above its start by more than "
+          f"{r.energy_max_gain:.2g}")
+    if args.zeta is not None:
+        ref = contact.restitution_linear_dashpot(args.zeta)
+        print(f"  linear spring-dashpot (no pull) at zeta {args.zeta:g}: {ref:.4f} "
+              f"({100 * (r.restitution / ref - 1):+.2f}%)")
+    if args.output:
+        from . import plots
+
+        print("wrote", plots.drop(tab, args.output))
+    return 0
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="cdsph", description="CDSPH for LAMMPS post-processing")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -138,6 +180,17 @@ def main(argv=None) -> int:
     pl.add_argument("dat", nargs="+")
     pl.add_argument("-o", "--output")
     pl.set_defaults(func=_plate)
+    sl = sub.add_parser("slide", help="sliding block against Coulomb's law (or the stick case)")
+    sl.add_argument("dat", nargs="+")
+    sl.add_argument("--angle", type=float, default=60.0)
+    sl.add_argument("--mu", type=float, default=0.2)
+    sl.add_argument("-o", "--output")
+    sl.set_defaults(func=_slide)
+    dr = sub.add_parser("drop", help="rebound and energy of drop_block.in")
+    dr.add_argument("dat")
+    dr.add_argument("--zeta", type=float, help="damping of the run: compare with the spring-dashpot")
+    dr.add_argument("-o", "--output")
+    dr.set_defaults(func=_drop)
     c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
     c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
     c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")

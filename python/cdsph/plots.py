@@ -119,3 +119,49 @@ def plate(tables, out: str | Path, labels=None, period: float | None = None) -> 
     ax.set_ylabel("tip displacement (mm)")
     ax.legend(fontsize=8)
     return _save(fig, out)
+
+
+def slide(tables, out: str | Path, angle_deg: float = 60.0, mu: float = 0.2, labels=None,
+          t_min: float = 0.05) -> Path:
+    """Sliding block: speed along the slope against Coulomb's v = g (sin - mu cos) t, and the
+    relative error of v after t_min."""
+    from . import contact
+
+    a = contact.coulomb_acceleration(angle_deg, mu)
+    fig, (ax, axe) = plt.subplots(1, 2, figsize=(10, 4))
+    tmax = max(float(np.asarray(t["time"])[-1]) for t in tables)
+    tt = np.linspace(0, tmax, 50)
+    ax.plot(tt, a * tt, "k-", lw=3, alpha=0.3, label=f"Coulomb: a = {a:.4g} m/s$^2$")
+    for k, tab in enumerate(tables):
+        lab = labels[k] if labels else f"run {k}"
+        t, v = np.asarray(tab["time"]), np.asarray(tab["v_block"])
+        ax.plot(t, v, label=lab)
+        m = t >= t_min
+        axe.plot(t[m], 100 * (v[m] - a * t[m]) / (a * t[m]), label=lab)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("v along the slope (m/s)")
+    ax.set_title(f"block on a {angle_deg:g} degree plate, mu = {mu:g}")
+    ax.legend(fontsize=8)
+    axe.axhline(1, color="k", ls=":")
+    axe.axhline(-1, color="k", ls=":")
+    axe.set_xlabel("t (s)")
+    axe.set_ylabel("(v - a t)/(a t) (%)")
+    axe.set_title("error (the 1% target dotted)")
+    axe.legend(fontsize=8)
+    return _save(fig, out)
+
+
+def drop(tab, out: str | Path, title: str | None = None) -> Path:
+    """Dropped body: height of the centre of mass and kinetic + potential energy."""
+    fig, (ax, axe) = plt.subplots(1, 2, figsize=(10, 4))
+    t = np.asarray(tab["time"])
+    ax.plot(t, 1e3 * np.asarray(tab["y_cm"]))
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("centre of mass above contact (mm)")
+    E = np.asarray(tab["ke"]) + np.asarray(tab["pe"])
+    axe.plot(t, E / E[0])
+    axe.set_xlabel("t (s)")
+    axe.set_ylabel("(ke + pe) / start (dips: energy in the springs)")
+    if title:
+        ax.set_title(title)
+    return _save(fig, out)

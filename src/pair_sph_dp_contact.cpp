@@ -1,0 +1,427 @@
+/* ----------------------------------------------------------------------
+   CDSPH for LAMMPS: pair style sph/dp-contact
+
+   Contact of discontinuous particles (DPs) with intact rock (IPs), with each other and, with
+   "walls yes" (default), with fixed boundary particles (paper Eqs. 9-13). For a pair i, j at
+   distance d with unit normal n = (x_i - x_j)/d:
+     penetration  U_n = d0 - d,  d0 = (R_i + R_j)/2 (pair_coeff, the contact distance)
+     normal       F_n = max(0, k_n U_n - c_n v_n),  v_n = (v_i - v_j) . n,
+                  c_n = 2 zeta sqrt(m_eff k_n) (zeta: fraction of critical damping, default 0)
+     shear        F_s <- |F_s| (F_s - (F_s . n) n) / |F_s - (F_s . n) n|   (rotate the stored
+                  force into the current tangent plane, magnitude kept)
+                  F_s <- F_s - k_s v_t dt,  v_t = (v_i - v_j) - v_n n
+                  F_s <- mu F_n F_s / |F_s|  if |F_s| > mu F_n   (Coulomb cap, Eq. 13)
+     force on i   F_n n + F_s; on j the opposite (Newton's third law: momentum is conserved)
+   The shear force F_s of each contact is stored per neighbour pair by fix NEIGH_HISTORY (the
+   GRANULAR package's fix neigh/history): it follows the pair through neighbour-list rebuilds,
+   migrates between ranks with the atom and is written to restart files. Velocities are the
+   velocity estimate vest of fix cdsph/integrate (the same the SPH pair styles use).
+   Pairs of two IPs (the SPH rock pair's), of two boundary particles and any pair with water
+   are skipped.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_dp_contact.h"
+
+#include "atom.h"
+#include "cdsph_kernel.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace CDSPH;
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
+    Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
+    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
+    cut_global(0.0)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  // the history of a pair is kept while the pair is in the neighbour list, not only while the
+  // neighbour build marks it as touching (a plain half list marks nothing)
+  beyond_contact = 1;
+  nondefault_history_transfer = 0;    // history[j][i] = -history[i][j]: it is a force
+  // placeholder for FixNeighHistory, so that the final fix order follows the input script
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHDPContact::~PairSPHDPContact()
+{
+  if (copymode) return;
+  if (!fix_history)
+    modify->delete_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me));
+  else
+    modify->delete_fix("NEIGH_HISTORY_DPC" + std::to_string(instance_me));
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kn);
+    memory->destroy(ks);
+    memory->destroy(mu);
+    memory->destroy(d0);
+    memory->destroy(zeta);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairSPHDPContact::eligible(int pi, int pj) const
+{
+  if (pi == WATER || pj == WATER) return false;
+  if (pi == DP || pj == DP) return true;
+  if (!walls) return false;
+  return (pi == BOUNDARY && pj == ROCK) || (pi == ROCK && pj == BOUNDARY);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDPContact::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->vest;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  // no shear increment in setup: a force call without a time step (run 0, restart) must not
+  // change the history
+  const bool shearupdate = (update->setupflag == 0);
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+
+  int touching = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int pi = phase[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = firsttouch[i];
+    double *allshear = firstshear[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      double *fs = &allshear[3 * jj];
+      const double k_n = kn[itype][jtype];
+      const double dx = x[i][0] - x[j][0];
+      const double dy = x[i][1] - x[j][1];
+      const double dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double dc = d0[itype][jtype];
+      if (k_n == 0.0 || !eligible(pi, phase[j]) || rsq >= dc * dc || rsq == 0.0) {
+        touch[jj] = 0;
+        fs[0] = fs[1] = fs[2] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+      touching++;
+      const double r = sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
+      const double un = dc - r;
+
+      // relative velocity of i with respect to j, normal and tangential parts
+      const double vx = v[i][0] - v[j][0];
+      const double vy = v[i][1] - v[j][1];
+      const double vz = v[i][2] - v[j][2];
+      const double vn = vx * nx + vy * ny + vz * nz;
+      const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
+
+      // normal force: spring and optional viscous damping, never attractive
+      double fn = k_n * un;
+      const double z = zeta[itype][jtype];
+      if (z > 0.0) {
+        const double mj = rmass ? rmass[j] : mass[jtype];
+        double meff = mi * mj / (mi + mj);
+        if (phase[j] == BOUNDARY) meff = mi;
+        if (pi == BOUNDARY) meff = mj;
+        fn -= 2.0 * z * sqrt(meff * k_n) * vn;
+      }
+      if (fn < 0.0) fn = 0.0;
+
+      // shear force: rotate the stored force into the current tangent plane, keep its size
+      const double old = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+      if (old > 0.0) {
+        const double fsn = fs[0] * nx + fs[1] * ny + fs[2] * nz;
+        fs[0] -= fsn * nx;
+        fs[1] -= fsn * ny;
+        fs[2] -= fsn * nz;
+        const double now = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+        const double scale = (now > 0.0) ? old / now : 0.0;
+        fs[0] *= scale;
+        fs[1] *= scale;
+        fs[2] *= scale;
+      }
+      if (shearupdate) {
+        const double kdt = ks[itype][jtype] * dt;
+        fs[0] -= kdt * vtx;
+        fs[1] -= kdt * vty;
+        fs[2] -= kdt * vtz;
+      }
+      // Coulomb cap (Eq. 13): sliding keeps |F_s| = mu F_n
+      const double cap = mu[itype][jtype] * fn;
+      const double fsmag = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+      if (fsmag > cap) {
+        const double s = (fsmag > 0.0) ? cap / fsmag : 0.0;
+        fs[0] *= s;
+        fs[1] *= s;
+        fs[2] *= s;
+      }
+
+      const double fx = fn * nx + fs[0];
+      const double fy = fn * ny + fs[1];
+      const double fz = fn * nz + fs[2];
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+      if (evflag) {
+        const double evdwl = eflag ? 0.5 * k_n * un * un : 0.0;    // normal spring energy
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
+      }
+    }
+  }
+  ncontact = touching;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDPContact::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(kn, n + 1, n + 1, "pair:kn");
+  memory->create(ks, n + 1, n + 1, "pair:ks");
+  memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(d0, n + 1, n + 1, "pair:d0");
+  memory->create(zeta, n + 1, n + 1, "pair:zeta");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/dp-contact [walls yes|no]
+------------------------------------------------------------------------- */
+
+void PairSPHDPContact::settings(int narg, char **arg)
+{
+  walls = 1;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "walls") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/dp-contact walls", error);
+      walls = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Pair style sph/dp-contact: unknown keyword '{}', expected walls",
+                 arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn ks mu d0 [damp zeta]
+------------------------------------------------------------------------- */
+
+void PairSPHDPContact::coeff(int narg, char **arg)
+{
+  if (narg < 6) utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact (I J kn ks mu d0)", error);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double kn_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double ks_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double d0_one = utils::numeric(FLERR, arg[5], false, lmp);
+  if (kn_one < 0.0)
+    error->all(FLERR, "Pair coeff sph/dp-contact: normal stiffness kn must be >= 0 (0: no contact), got {}",
+               arg[2]);
+  if (ks_one < 0.0)
+    error->all(FLERR, "Pair coeff sph/dp-contact: shear stiffness ks must be >= 0, got {}", arg[3]);
+  if (mu_one < 0.0)
+    error->all(FLERR, "Pair coeff sph/dp-contact: friction coefficient mu must be >= 0, got {}", arg[4]);
+  if (d0_one <= 0.0)
+    error->all(FLERR,
+               "Pair coeff sph/dp-contact: contact distance d0 = (R_i + R_j)/2 must be > 0 (m), got {}",
+               arg[5]);
+  double zeta_one = 0.0;
+  int iarg = 6;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact damp", error);
+      zeta_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (zeta_one < 0.0 || zeta_one >= 1.0)
+        error->all(FLERR,
+                   "Pair coeff sph/dp-contact damp: expected a fraction of critical damping in "
+                   "[0, 1), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Pair coeff sph/dp-contact: unknown keyword '{}', expected damp", arg[iarg]);
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kn[i][j] = kn_one;
+      ks[i][j] = ks_one;
+      mu[i][j] = mu_one;
+      d0[i][j] = d0_one;
+      zeta[i][j] = zeta_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Pair coeff sph/dp-contact: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDPContact::init_style()
+{
+  phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/dp-contact", 1);
+  if (!atom->vest_flag)
+    error->all(FLERR, "Pair style sph/dp-contact requires atom_style sph (per-atom vest)");
+
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+
+  // the first init replaces the placeholder by the history fix (3 values: the shear force)
+  if (fix_history == nullptr) {
+    auto cmd = fmt::format("NEIGH_HISTORY_DPC{} all NEIGH_HISTORY {}", instance_me, size_history);
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me), cmd, 1));
+    fix_history->pair = this;
+  } else {
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->get_fix_by_id("NEIGH_HISTORY_DPC" + std::to_string(instance_me)));
+    if (!fix_history) error->all(FLERR, "Pair style sph/dp-contact: lost its fix neigh/history");
+  }
+
+  // time step limit 0.2 sqrt(m_eff / k_n) of the stiffest, lightest contact in use (m_eff = m_i
+  // against a fixed boundary particle)
+  const int n = atom->ntypes;
+  const double none = std::numeric_limits<double>::max();    // no atom of the type
+  std::vector<double> mloc(n + 1, none), mmin(n + 1, none);
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *phase = atom->ivector[phase_index];
+  for (int i = 0; i < atom->nlocal; i++)    // fixed boundary particles do not move: no mass
+    if (phase[i] != BOUNDARY) mloc[type[i]] = MIN(mloc[type[i]], rmass ? rmass[i] : mass[type[i]]);
+  MPI_Allreduce(mloc.data(), mmin.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
+  double dtmax = 0.0;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (!setflag[i][j] || kn[i][j] <= 0.0) continue;
+      const double mi = mmin[i], mj = mmin[j];
+      if (mi == none && mj == none) continue;
+      const double meff = (mi == none) ? mj : (mj == none) ? mi : mi * mj / (mi + mj);
+      const double dt = 0.2 * sqrt(meff / kn[i][j]);
+      if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
+    }
+  if (comm->me == 0 && dtmax > 0.0) {
+    utils::logmesg(lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
+                   walls ? "yes" : "no", dtmax);
+    if (update->dt > dtmax * (1.0 + 1.0e-6))    // not on the last digit of a deck's own formula
+      error->warning(FLERR,
+                     "Pair style sph/dp-contact: timestep {} s exceeds the contact limit "
+                     "0.2 sqrt(m_eff/k_n) = {:.6g} s",
+                     update->dt, dtmax);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHDPContact::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style sph/dp-contact: pair_coeff for types {} {} is not set", i, j);
+  kn[j][i] = kn[i][j];
+  ks[j][i] = ks[i][j];
+  mu[j][i] = mu[i][j];
+  d0[j][i] = d0[i][j];
+  zeta[j][i] = zeta[i][j];
+  return d0[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHDPContact::write_restart_settings(FILE *fp)
+{
+  fwrite(&walls, sizeof(int), 1, fp);
+}
+
+void PairSPHDPContact::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &walls, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&walls, 1, MPI_INT, 0, world);
+}
+
+void PairSPHDPContact::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  write_pair_values(fp, atom->ntypes, setflag, {kn, ks, mu, d0, zeta});
+}
+
+void PairSPHDPContact::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  read_pair_values(fp, atom->ntypes, setflag, {kn, ks, mu, d0, zeta}, comm->me, world, error);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPHDPContact::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "kn") == 0) return (void *) kn;
+  if (strcmp(str, "ks") == 0) return (void *) ks;
+  if (strcmp(str, "mu") == 0) return (void *) mu;
+  if (strcmp(str, "d0") == 0) return (void *) d0;
+  dim = 0;
+  if (strcmp(str, "ncontact") == 0) return (void *) &ncontact;    // touching pairs on this rank
+  return nullptr;
+}
+
+double PairSPHDPContact::memory_usage()
+{
+  return 0.0;
+}

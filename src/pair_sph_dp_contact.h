@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CDSPH for LAMMPS: contact of discontinuous particles (paper Eqs. 9-13)
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sph/dp-contact,PairSPHDPContact);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPH_DP_CONTACT_H
+#define LMP_PAIR_SPH_DP_CONTACT_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairSPHDPContact : public Pair {
+ public:
+  PairSPHDPContact(class LAMMPS *);
+  ~PairSPHDPContact() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+ protected:
+  int walls;    // 1: fixed boundary particles (phase BOUNDARY) are contact partners
+  // per type pair: normal and shear stiffness, friction, contact distance (R_i + R_j)/2,
+  // fraction of critical normal damping
+  double **kn, **ks, **mu, **d0, **zeta;
+  int phase_index;
+  int size_history;
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+  double ncontact;    // contacts touching on this rank at the last compute (global sum in extract)
+  double cut_global;
+
+  void allocate();
+  bool eligible(int pi, int pj) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
