@@ -166,6 +166,10 @@ namespace CDSPH {
     return kernel_sigma(kernel, dim) * w / std::pow(h, dim);
   }
 
+  // true when the time step dt exceeds a style's stability limit; a deck that sets dt by the
+  // style's own formula lands on the limit up to the last digit, which is not a violation
+  inline bool timestep_exceeds(double dt, double limit) { return dt > limit * (1.0 + 1.0e-6); }
+
   // Tait equation of state P = B ((rho/rho0)^7 - 1), B = c0^2 rho0 / 7
   inline double tait_pressure(double rho, double rho0, double B)
   {

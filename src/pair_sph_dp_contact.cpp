@@ -47,8 +47,7 @@ using namespace CDSPH;
 
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
     Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
-    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
-    cut_global(0.0)
+    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -359,7 +358,7 @@ void PairSPHDPContact::init_style()
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
                    walls ? "yes" : "no", dtmax);
-    if (update->dt > dtmax * (1.0 + 1.0e-6))    // not on the last digit of a deck's own formula
+    if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/dp-contact: timestep {} s exceeds the contact limit "
                      "0.2 sqrt(m_eff/k_n) = {:.6g} s",

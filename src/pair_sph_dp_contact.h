@@ -41,8 +41,7 @@ class PairSPHDPContact : public Pair {
   int size_history;
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
-  double ncontact;    // contacts touching on this rank at the last compute (global sum in extract)
-  double cut_global;
+  double ncontact;    // contacts touching on this rank at the last compute
 
   void allocate();
   bool eligible(int pi, int pj) const;

@@ -809,7 +809,7 @@ void PairSPHFluidLJ::init_style()
                    kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
                    xsph_eps, noslip ? "no-slip" : "free-slip",
                    gsource, CFL_MAX, dtmax);
-    if (update->dt > dtmax * (1.0 + 1.0e-6))    // not on the last digit of a deck's own formula
+    if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
                      "{:.6g} s",

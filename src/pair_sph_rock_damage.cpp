@@ -752,7 +752,7 @@ void PairSPHRockDamage::init_style()
                    kernel_name(kernel), art_eps, art_n,
                    art_form == ART_EXCESS ? "excess" : "monaghan", correct ? "corrected" : "standard",
                    domain->dimension == 2 ? "plane" : "3D", dtmax);
-    if (update->dt > dtmax * (1.0 + 1.0e-6))    // not on the last digit of a deck's own formula
+    if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/rock-damage: timestep {} s exceeds the Courant limit "
                      "0.25 h/c_p = {:.6g} s",

@@ -38,6 +38,12 @@ set type 1 i_phase 1
 """
 
 
+def error_box(ntypes: int) -> str:
+    """Preamble of the argument-error tests: a 2D SPH box with ``ntypes`` atom types."""
+    return ("units si\ndimension 2\natom_style sph\nregion box block 0 1 0 1 -0.1 0.1\n"
+            f"create_box {ntypes} box\n")
+
+
 def mpi_env():
     env = dict(os.environ)
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")

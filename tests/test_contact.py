@@ -12,7 +12,7 @@ import pytest
 
 from cdsph import contact, io
 
-from conftest import BENCH, ROOT, assert_lammps_error, run_lmp
+from conftest import BENCH, ROOT, assert_lammps_error, error_box, run_lmp
 
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 
@@ -118,6 +118,7 @@ run 0
 print "P0 $(v_px:%.17g) $(v_py:%.17g)"
 run 15000
 print "P1 $(v_px:%.17g) $(v_py:%.17g)"
+print "PB $(mass(b)*vcm(b,x):%.17g) $(mass(b)*vcm(b,y):%.17g)"
 """
 
 
@@ -129,9 +130,11 @@ def test_collision_conserves_momentum(tmp_path):
     p0 = np.array(re.search(r"^P0 (\S+) (\S+)", p.stdout, re.M).groups(), float)
     p1 = np.array(re.search(r"^P1 (\S+) (\S+)", p.stdout, re.M).groups(), float)
     assert np.abs(p1 - p0).max() < 1e-12 * np.abs(p0).max(), (p0, p1)
-    # the bodies did meet: the DPs took momentum (b starts at -1 m/s, 100 particles of 0.25 kg)
-    log = io.read_log(tmp_path / "log.lammps")
-    assert log is not None
+    # the bodies did meet: the DPs (starting at -1 m/s, 90 of 0.25 kg: -22.5 kg m/s in x, 0 in y;
+    # measured +24.8 and +2.8 after the collision)
+    # took x momentum from the block and, through the oblique contact and friction, y momentum
+    pb = np.array(re.search(r"^PB (\S+) (\S+)", p.stdout, re.M).groups(), float)
+    assert pb[0] > -22.5 + 1.0 and abs(pb[1]) > 0.1, pb
 
 
 @pytest.mark.parametrize("np_,procs", [(2, "1 2 1"), (3, "3 1 1")])
@@ -222,13 +225,7 @@ def test_restart_mid_stick_continues(tmp_path):
     assert np.array_equal(b, c)
 
 
-BASE = """
-units si
-dimension 2
-atom_style sph
-region box block 0 1 0 1 -0.1 0.1
-create_box 2 box
-"""
+BASE = error_box(2)
 
 
 @pytest.mark.parametrize("cmds,expected", [

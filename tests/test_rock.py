@@ -9,7 +9,7 @@ import pytest
 
 from cdsph import io
 
-from conftest import ROCK_BLOCK_2D, ROOT, assert_lammps_error, run_lmp
+from conftest import ROCK_BLOCK_2D, ROOT, assert_lammps_error, error_box, run_lmp
 
 E, NU, RHO0 = 1.0e9, 0.25, 2500.0
 G = E / (2 * (1 + NU))
@@ -117,13 +117,7 @@ def test_momentum_conserved_and_ranks_agree(tmp_path):
     assert np.abs(fr1["d2_S[1]"]).max() > 0    # stresses did develop
 
 
-BASE = """
-units si
-dimension 2
-atom_style sph
-region box block 0 1 0 1 -0.1 0.1
-create_box 1 box
-"""
+BASE = error_box(1)
 
 
 @pytest.mark.parametrize("cmds,expected", [

@@ -42,11 +42,16 @@ def test_plate_period_is_thin_plate_theory(plate):
 
 def test_excess_artificial_stress_removes_lattice_softening(plate, tmp_path):
     """Monaghan's f^n is 1 at the lattice spacing, so his artificial stress adds -eps*phi*sigma
-    to the resolved tensile stress (phi = 0.504 for the cubic kernel at h = 1.2 dx): 15% softer in
-    tension at eps 0.3, +4.2% on the period by the bimodular-beam formula. The excess form
-    max(f^n - 1, 0) removes that part; at H/10 the two differ by 4.1 points (+9.9% vs +5.8%).
-    A 3-point margin is the bound: more than the 0.3% crossing-time noise, less than the
-    predicted 4.2."""
+    to the resolved tensile stress (phi = 0.504 for the cubic kernel at h = 1.2 dx,
+    rock.artificial_stress_lattice_fraction): 15% softer in tension at eps 0.3, +4.3% on the period
+    by the bimodular-beam formula (rock.bimodular_period_shift). The excess form max(f^n - 1, 0)
+    removes that part; at H/10 the two differ by 4.1 points (+9.9% vs +5.8%). The bound is 70%
+    of the prediction (2.9 points): more than the 0.3% crossing-time noise, and the surface rows
+    also differ a little between the two forms."""
+    phi = rock.artificial_stress_lattice_fraction(1.2, 4.0)
+    assert abs(phi - 0.504) < 0.001
+    predicted = rock.bimodular_period_shift(1.0 - 0.3 * phi)
+    assert abs(predicted - 0.042) < 0.001
     run_lmp(BENCH / "oscillating_plate.in", tmp_path, {"out": tmp_path / "m", "dx": 0.002,
                                                       "t_end": 0.3, "art": 0.3,
                                                       "artform": "monaghan"})
@@ -54,7 +59,7 @@ def test_excess_artificial_stress_removes_lattice_softening(plate, tmp_path):
     T = rock.plate_theory()
     err_monaghan = rock.oscillation(tab["time"], tab["tip_y"]).period / T - 1
     err_excess = rock.oscillation(plate["time"], plate["tip_y"]).period / T - 1
-    assert err_monaghan - err_excess > 0.03, (err_monaghan, err_excess)
+    assert err_monaghan - err_excess > 0.7 * predicted, (err_monaghan, err_excess, predicted)
 
 
 @pytest.mark.slow

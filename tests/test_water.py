@@ -8,7 +8,7 @@ import pytest
 
 from cdsph import io, metrics, reference
 
-from conftest import BENCH, assert_lammps_error, run_lmp
+from conftest import BENCH, assert_lammps_error, error_box, run_lmp
 
 A = 0.146
 G = 9.81
@@ -310,13 +310,7 @@ def test_3d_water_column(tmp_path):
 
 # ---------------------------------------------------------------------------- errors
 
-BASE = """
-units si
-dimension 2
-atom_style sph
-region box block 0 1 0 1 -0.1 0.1
-create_box 2 box
-"""
+BASE = error_box(2)
 
 
 @pytest.mark.parametrize("cmds,expected", [

@@ -65,6 +65,41 @@ def plate_theory(L=0.2, H=0.02, rho=1000.0, E=2.0e6, nu=0.3975, kL=1.875) -> flo
     return 2 * math.pi / math.sqrt(E * H ** 2 * k ** 4 / (12 * rho * (1 - nu ** 2)))
 
 
+def _cubic_shape(q: float) -> tuple[float, float]:
+    """Cubic B-spline shape w(q) and w'(q) (src/cdsph_kernel.h, without normalisation)."""
+    if q < 1.0:
+        return 1 - 1.5 * q * q + 0.75 * q ** 3, -3 * q + 2.25 * q * q
+    if q < 2.0:
+        return 0.25 * (2 - q) ** 3, -0.75 * (2 - q) ** 2
+    return 0.0, 0.0
+
+
+def artificial_stress_lattice_fraction(hfac: float = 1.2, n: float = 4.0) -> float:
+    """phi = sum_b f^n x dW/dx / sum_b x dW/dx over a square lattice of spacing dx, f =
+    W(r)/W(dx), cubic kernel, h = hfac dx: the share of a stress gradient that Monaghan's
+    artificial stress R (f^n form) feeds back as the extra stress phi R rho^2 on a regular lattice.
+    0.504 at h = 1.2 dx."""
+    w0 = _cubic_shape(1.0 / hfac)[0]
+    num = den = 0.0
+    for i in range(-4, 5):
+        for j in range(-4, 5):
+            r = math.hypot(i, j)
+            if r == 0.0:
+                continue
+            w, dw = _cubic_shape(r / hfac)
+            g = dw * i / r
+            den += i * g
+            num += (w / w0) ** n * i * g
+    return num / den
+
+
+def bimodular_period_shift(tension_factor: float) -> float:
+    """Relative period change of a beam whose tension side has tension_factor times the modulus of
+    its compression side: the bending stiffness is 4 E_t E_c / (sqrt E_t + sqrt E_c)^2."""
+    r = tension_factor
+    return 1.0 / math.sqrt(4 * r / (math.sqrt(r) + 1) ** 2) - 1.0
+
+
 @dataclass
 class Oscillation:
     period: float      # mean of the full periods between zero crossings of the same direction (s)
