@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "compute_sph_probe.h"
+#include "fix_cdsph_eps.h"
 #include "fix_cdsph_fracture.h"
 #include "fix_cdsph_integrate.h"
 #include "fix_cdsph_load.h"
@@ -44,6 +45,11 @@ static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fracture_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHFracture(lmp, argc, argv);
+}
+
+static Fix *eps_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCDSPHEPS(lmp, argc, argv);
 }
 
 static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
@@ -94,6 +100,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cdsph/load";
   plugin.info = "CDSPH boundary loading (prescribed velocity, servo to a target stress)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &load_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/eps";
+  plugin.info = "CDSPH explicit particle search (DPs, material, water or deletion along contours)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &eps_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

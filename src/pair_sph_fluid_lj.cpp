@@ -20,8 +20,14 @@
      P_w = max(0, [sum_f P_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf),
    rho_w from the inverse Tait EOS, a fixed volume V0 = m/rho0 (so its mass in the sums is
    rho_w V0), and for the laminar viscosity the no-slip velocity -sum_f v_f W_wf / sum_f W_wf.
-   Walls do not move. Pairs with rock (IP) or discontinuous (DP) particles are left to the
-   coupling terms.
+   Water-solid coupling (paper Sec. 2.3): intact rock particles (IPs, phase ROCK) enter the same
+   pressure terms as walls (Eqs. 16-17): their pressure P_s is the one they take from the water
+   around them (the extrapolation above; the paper: "mainly contributed by the pressure of the
+   surrounding fluid particles"), their mass rho_s V0 with V0 = m/d_rho0, their velocity their own
+   (no-slip velocity 2 v_s - Shepard(v_f)). The force on the water is returned, equal and opposite,
+   to the IP; the IP's density is left to its own continuity (pair sph/rock-damage). DPs (phase DP)
+   are repulsive particles for the water (Eq. 18 only, the paper's choice) or, with 'dp pressure',
+   coupled like IPs. Walls (BOUNDARY) take the same treatment with v_s = 0 (or their velocity).
 ------------------------------------------------------------------------- */
 
 #include "pair_sph_fluid_lj.h"
@@ -48,6 +54,9 @@ using namespace CDSPH;
 static constexpr double UNSET = -1.0;
 static constexpr double CFL_MAX = 0.15;    // largest stable dt c0 / h measured (dam break)
 enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE };
+// what a particle is for this pair style
+enum { WATER_R = 0, SOLID_R = 1, REPEL_R = 2, SKIP_R = 3 };
+enum { DP_NONE = 0, DP_REPULSION = 1, DP_PRESSURE = 2 };
 
 /* ---------------------------------------------------------------------- */
 
@@ -66,6 +75,9 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   gexp[0] = gexp[1] = gexp[2] = 0.0;
   xsph_eps = 0.0;
   noslip = 1;
+  ip_mode = 1;
+  dp_mode = DP_REPULSION;
+  rho0_index = -1;
   rho0 = c0 = B = mu = nullptr;
   typeset = nullptr;
   h = alpha = beta = cut = nullptr;
@@ -167,9 +179,15 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
     a.v[1] = vv[i][1];
     a.v[2] = vv[i][2];
     a.type = t;
-    a.phase = phase[i];
-    if (phase[i] == BOUNDARY) {
-      nwall++;
+    a.role = role_of(phase[i]);
+    if (a.role != WATER_R) {
+      // solids: state from the water around them (wall_state); safe values otherwise
+      if (a.role == SOLID_R) nwall++;
+      pres[i] = 0.0;
+      a.rho = typeset[t] ? rho0[t] : 1.0;
+      a.irho = 1.0 / a.rho;
+      a.prho2 = 0.0;
+      a.hrho = 0.0;
       continue;
     }
     pk[i].rho = rho[i];
@@ -262,6 +280,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   double *rho = atom->rho;
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
+  const double *rhoref = (rho0_index >= 0) ? atom->dvector[rho0_index] : nullptr;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
@@ -269,10 +288,10 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < 6; k++) wsum[i][k] = 0.0;
 
-  // wall-fluid pairs of the neighbour list, collected once per list build; phases that change
-  // between builds (EPS, fracture) do so only for rock and DP particles, or force a rebuild
-  // rebuilt at every list build: ago is 0 right after any Neighbor::build() (also in
-  // setup_minimal, which rerun calls per snapshot and which resets ncalls)
+  // solid-fluid pairs of the neighbour list, collected once per list build (ago is 0 right after
+  // any Neighbor::build(), also in setup_minimal, which rerun calls per snapshot and which resets
+  // ncalls); all non-water/water pairs are kept and the roles checked at use, because fracture
+  // turns IPs into DPs between builds (fix cdsph/eps changes phases only with a rebuild)
   if (neighbor->ago == 0 || wall_list_build != neighbor->ncalls) {
     wall_list_build = neighbor->ncalls;
     wpairs.clear();
@@ -283,16 +302,15 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       const int pi = phase[i];
-      if (pi != WATER && pi != BOUNDARY) continue;
       const int *jlist = firstneigh[i];
       const int jnum = numneigh[i];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         const int pj = phase[j];
-        if (pi == BOUNDARY && pj == WATER) {
+        if (pi != WATER && pj == WATER) {
           wpairs.push_back(i);
           wpairs.push_back(j);
-        } else if (pi == WATER && pj == BOUNDARY && (newton_pair || j < nlocal)) {
+        } else if (pi == WATER && pj != WATER && (newton_pair || j < nlocal)) {
           wpairs.push_back(j);
           wpairs.push_back(i);
         }
@@ -305,6 +323,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   for (int n = 0; n < npair; n++) {
     const int w = wp[2 * n];
     const int f = wp[2 * n + 1];
+    if (pk[w].role != SOLID_R || pk[f].role != WATER_R) continue;
     const double dx = x[w][0] - x[f][0];
     const double dy = x[w][1] - x[f][1];
     const double dz = x[w][2] - x[f][2];
@@ -327,38 +346,55 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     comm->reverse_comm(this, 6);
   }
 
-  // wall state of local walls; the kernel normalisation cancels in the Shepard ratios
+  // state of local solids; the kernel normalisation cancels in the Shepard ratios
   for (int i = 0; i < nlocal; i++) {
-    if (phase[i] != BOUNDARY) {
-      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;    // sent with the walls' state
+    if (pk[i].role != SOLID_R) {
+      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;    // sent with the solids' state
       continue;
     }
     const int t = type[i];
     const double *s = wsum[i];
     double p = 0.0;
     if (s[0] > 0.0) {
+      // no-slip velocity 2 v_s - Shepard(v_f) (fixed walls: v_s = 0)
       p = (s[1] + s[2]) / s[0];
-      wvel[i][0] = -s[3] / s[0];
-      wvel[i][1] = -s[4] / s[0];
-      wvel[i][2] = -s[5] / s[0];
+      wvel[i][0] = 2.0 * v[i][0] - s[3] / s[0];
+      wvel[i][1] = 2.0 * v[i][1] - s[4] / s[0];
+      wvel[i][2] = 2.0 * v[i][2] - s[5] / s[0];
     } else
       wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
-    if (p < 0.0) p = 0.0;    // walls push, never pull
+    if (p < 0.0) p = 0.0;    // solids push, never pull
     pres[i] = p;
     pk[i].rho = (p > 0.0) ? rho0[t] * pow(1.0 + p / B[t], 1.0 / 7.0) : rho0[t];
-    rho[i] = pk[i].rho;    // for output; walls are not integrated
+    if (phase[i] == BOUNDARY) rho[i] = pk[i].rho;    // for output; walls are not integrated
   }
   commflag = COMM_WALLSTATE;
   comm->forward_comm(this, 5);
 
+  // volume V0 = m / rho_ref: walls the type's rho0, rock its own reference density d_rho0
   for (int i = 0; i < nall; i++) {
-    if (phase[i] != BOUNDARY) continue;
+    if (pk[i].role != SOLID_R) continue;
     const int t = type[i];
+    const double rref =
+        (phase[i] != BOUNDARY && rhoref && rhoref[i] > 0.0) ? rhoref[i] : rho0[t];
     pk[i].irho = 1.0 / pk[i].rho;
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
     pk[i].hrho = 0.0;
-    pk[i].m *= pk[i].rho / rho0[t];
+    pk[i].m *= pk[i].rho / rref;
   }
+}
+
+/* ----------------------------------------------------------------------
+   what a particle of this phase is for the water: WATER_R, SOLID_R, REPEL_R or SKIP_R
+------------------------------------------------------------------------- */
+
+int PairSPHFluidLJ::role_of(int p) const
+{
+  if (p == WATER) return WATER_R;
+  if (p == BOUNDARY) return SOLID_R;
+  if (p == ROCK) return ip_mode ? SOLID_R : SKIP_R;
+  if (p == DP) return dp_mode == DP_PRESSURE ? SOLID_R : (dp_mode == DP_REPULSION ? REPEL_R : SKIP_R);
+  return SKIP_R;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -369,8 +405,6 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   const dbl3 *_noalias const v = (dbl3 *) atom->vest[0];
   dbl3 *_noalias const f = (dbl3 *) atom->f[0];
   double *drho = atom->drho;
-  const int *type = atom->type;
-  const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double gx = (DELTA == 2) ? gptr[0] : 0.0;
@@ -400,16 +434,16 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int pi = phase[i];
-    if (pi != WATER && pi != BOUNDARY) continue;
-    const int itype = type[i];
+    const int ri = pk[i].role;
+    if (ri == SKIP_R) continue;
+    const int itype = pk[i].type;
     const double xi = x[i].x, yi = x[i].y, zi = (DIM == 3) ? x[i].z : 0.0;
     const double vxi = v[i].x, vyi = v[i].y, vzi = (DIM == 3) ? v[i].z : 0.0;
     const double mi = pk[i].m;
     const double rhoi = pk[i].rho;
     const double irhoi = pk[i].irho;
     const double pri = pk[i].prho2;
-    const double *vli = (pi == BOUNDARY) ? wvel[i] : &v[i].x;    // laminar-term velocity (walls)
+    const double *vli = (ri == SOLID_R) ? wvel[i] : &v[i].x;    // laminar-term velocity (solids)
     const double hrhoi = pk[i].hrho;
     const double *cutsqi = cutsq[itype];
     const double *ihsqi = ihsq[itype];
@@ -434,11 +468,31 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (UNI && rsq >= u_cutsq) continue;
       const PairAtom &aj = pk[j];
-      const int pj = aj.phase;
-      if (pj != WATER && pj != BOUNDARY) continue;
-      if (pi == BOUNDARY && pj == BOUNDARY) continue;
+      const int rj = aj.role;
+      if (rj == SKIP_R) continue;
+      if (ri != WATER_R && rj != WATER_R) continue;    // solid-solid: other pair styles
       const int jtype = aj.type;
       if (!UNI && rsq >= cutsqi[jtype]) continue;
+
+      if (ri == REPEL_R || rj == REPEL_R) {
+        // water-DP (paper Eq. 18): the water particle's acceleration chi [(r0/r)^12 - (r0/r)^4]
+        // x / r^2 for r < r0, equal and opposite force on the DP; nothing else
+        if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
+          const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
+          const double fw = ((ri == WATER_R) ? mi : aj.m) * chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
+          fxi += fw * dx / mi;    // the loop multiplies fxi by m_i
+          fyi += fw * dy / mi;
+          fzi += fw * dz / mi;
+          if (newton_pair || j < nlocal) {
+            PairAcc &cj = acc[j];
+            cj.f[0] -= fw * dx;
+            cj.f[1] -= fw * dy;
+            if (DIM == 3) cj.f[2] -= fw * dz;
+          }
+          if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fw * dx, fw * dy, fw * dz, dx, dy, dz);
+        }
+        continue;
+      }
 
       double w, dwq;
       shape_in<KERNEL>(sqrt(rsq * (UNI ? u_ihsq : ihsqi[jtype])), w, dwq);
@@ -465,9 +519,9 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       const double fl = (UNI ? u_musum : musumi[jtype]) * irhoi * irhoj * F * rsq * ir2;
       double lvx = dvx, lvy = dvy, lvz = dvz;
       double fr = fc;
-      if (pi == BOUNDARY || pj == BOUNDARY) {
+      if (ri == SOLID_R || rj == SOLID_R) {
         if (noslip) {
-          const double *vlj = (pj == BOUNDARY) ? wvel[j] : aj.v;
+          const double *vlj = (rj == SOLID_R) ? wvel[j] : aj.v;
           lvx = vli[0] - vlj[0];
           lvy = vli[1] - vlj[1];
           lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
@@ -479,7 +533,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
         if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
           const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
           const double flj = chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
-          fr += flj / ((pi == WATER) ? mj : mi);    // the loop multiplies by m_i m_j
+          fr += flj / ((ri == WATER_R) ? mj : mi);    // the loop multiplies by m_i m_j
         }
       }
       const double fx = fr * dx + fl * lvx;
@@ -490,13 +544,14 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       fyi += mj * fy;
       fzi += mj * fz;
 
-      // continuity
+      // continuity of the water (solids keep their own density: walls extrapolated, rock from
+      // pair sph/rock-damage)
       const double vgw = vdotr * F;
-      double drho_i = mj * vgw;
-      double drho_j = mi * vgw;
+      double drho_i = (ri == WATER_R) ? mj * vgw : 0.0;
+      double drho_j = (rj == WATER_R) ? mi * vgw : 0.0;
 
       // delta-SPH density diffusion between water particles
-      if (DELTA && pi == WATER && pj == WATER) {
+      if (DELTA && ri == WATER_R && rj == WATER_R) {
         double drh = aj.rho - rhoi;    // rho_b - rho_a
         // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba, to first order in
         // dP/(B + P) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference), with d rho/d P of the
@@ -509,7 +564,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       }
       drhoi += drho_i;
 
-      if (xs && pi == WATER && pj == WATER) {
+      if (xs && ri == WATER_R && rj == WATER_R) {
         const double wij = 0.5 * (UNI ? u_wfac : wfaci[jtype]) * w * xsph_eps * (irhoi + irhoj);
         xsx -= mj * wij * dvx;
         xsy -= mj * wij * dvy;
@@ -606,6 +661,8 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
   hydro_flag = 1;
   xsph_eps = 0.0;
   noslip = 1;
+  ip_mode = 1;
+  dp_mode = DP_REPULSION;
   gravity_mode = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -665,10 +722,33 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sph/fluid-lj wall: expected 'noslip' or 'freeslip', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "ip") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj ip", error);
+      if (strcmp(arg[iarg + 1], "pressure") == 0)
+        ip_mode = 1;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        ip_mode = 0;
+      else
+        error->all(FLERR, "Pair style sph/fluid-lj ip: expected 'pressure' or 'none', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "dp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj dp", error);
+      if (strcmp(arg[iarg + 1], "repulsion") == 0)
+        dp_mode = DP_REPULSION;
+      else if (strcmp(arg[iarg + 1], "pressure") == 0)
+        dp_mode = DP_PRESSURE;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        dp_mode = DP_NONE;
+      else
+        error->all(FLERR,
+                   "Pair style sph/fluid-lj dp: expected 'repulsion', 'pressure' or 'none', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR,
                  "Pair style sph/fluid-lj: unknown keyword '{}', expected kernel, delta, hydro, "
-                 "xsph, gravity or wall",
+                 "xsph, gravity, wall, ip or dp",
                  arg[iarg]);
   }
 }
@@ -764,6 +844,12 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
 void PairSPHFluidLJ::init_style()
 {
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
+  // rock's own reference density for its volume in the coupling terms (optional; needs ghosts)
+  {
+    int flag, cols, ghost;
+    rho0_index = atom->find_custom_ghost("rho0", flag, cols, ghost);
+    if (rho0_index >= 0 && (flag != 1 || cols != 0 || !ghost)) rho0_index = -1;
+  }
   uniform_type = -1;       // decided at the first compute, after init_one
   wall_list_build = -1;    // Neighbor::init() restarts its build count at every run
   if (!force->newton_pair && comm->me == 0)
@@ -804,10 +890,11 @@ void PairSPHFluidLJ::init_style()
       }
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(lmp,
-                   "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, gravity from {}; "
-                   "Courant limit {} h/c0 = {:.6g} s\n",
+                   "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, IPs {}, DPs {}, "
+                   "gravity from {}; Courant limit {} h/c0 = {:.6g} s\n",
                    kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
-                   xsph_eps, noslip ? "no-slip" : "free-slip",
+                   xsph_eps, noslip ? "no-slip" : "free-slip", ip_mode ? "pressure" : "none",
+                   dp_mode == DP_PRESSURE ? "pressure" : (dp_mode == DP_REPULSION ? "repulsion" : "none"),
                    gsource, CFL_MAX, dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
@@ -858,16 +945,17 @@ double PairSPHFluidLJ::init_one(int i, int j)
 
 void PairSPHFluidLJ::write_restart_settings(FILE *fp)
 {
-  double s[9] = {(double) kernel, delta,   (double) hydro_flag, xsph_eps, (double) noslip,
-                 (double) gravity_mode, gexp[0], gexp[1], gexp[2]};
-  fwrite(s, sizeof(double), 9, fp);
+  double s[11] = {(double) kernel,       delta,   (double) hydro_flag, xsph_eps,
+                  (double) noslip,       (double) gravity_mode, gexp[0], gexp[1],
+                  gexp[2],               (double) ip_mode,      (double) dp_mode};
+  fwrite(s, sizeof(double), 11, fp);
 }
 
 void PairSPHFluidLJ::read_restart_settings(FILE *fp)
 {
-  double s[9];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 9, fp, nullptr, error);
-  MPI_Bcast(s, 9, MPI_DOUBLE, 0, world);
+  double s[11];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 11, fp, nullptr, error);
+  MPI_Bcast(s, 11, MPI_DOUBLE, 0, world);
   kernel = (int) s[0];
   delta = s[1];
   hydro_flag = (int) s[2];
@@ -877,6 +965,8 @@ void PairSPHFluidLJ::read_restart_settings(FILE *fp)
   gexp[0] = s[6];
   gexp[1] = s[7];
   gexp[2] = s[8];
+  ip_mode = (int) s[9];
+  dp_mode = (int) s[10];
 }
 
 void PairSPHFluidLJ::write_restart(FILE *fp)
@@ -919,6 +1009,8 @@ void *PairSPHFluidLJ::extract(const char *str, int &dim)
   dim = 1;
   if (strcmp(str, "rho0") == 0) return (void *) rho0;
   if (strcmp(str, "c0") == 0) return (void *) c0;
+  dim = 2;
+  if (strcmp(str, "h") == 0) return (void *) h;    // smoothing length per type pair
   dim = 0;
   if (strcmp(str, "xsph_eps") == 0) return (void *) &xsph_eps;
   return nullptr;

@@ -50,6 +50,8 @@ class PairSPHFluidLJ : public Pair {
   double gexp[3];      // gravity given in pair_style
   double xsph_eps;     // XSPH coefficient (0 = off)
   int noslip;          // walls: no-slip (1) or free-slip (0) for the laminar viscosity
+  int ip_mode;         // water-IP coupling: 0 none, 1 pressure (Eqs. 16-17)
+  int dp_mode;         // water-DP coupling: 0 none, 1 repulsion (Eq. 18), 2 pressure + repulsion
 
   // per type
   double *rho0, *c0, *B, *mu;
@@ -62,6 +64,7 @@ class PairSPHFluidLJ : public Pair {
   double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac, **r0sq;
 
   int phase_index;     // index of i_phase in atom->ivector
+  int rho0_index;      // index of d_rho0 in atom->dvector (-1: none; solids then use the type's rho0)
   int nmax;
   double *pres;        // pressure of local and ghost atoms
   // what the pair loop reads of atom j inside the cutoff, packed into one 80-byte record
@@ -72,7 +75,7 @@ class PairSPHFluidLJ : public Pair {
     double prho2;    // P / rho^2
     double rho;      // density in the pair terms (walls: extrapolated)
     double hrho;     // -rho0 d rho / d P = -rho0 rho / (7 (B + P)) (Tait), for the hydrostatic part
-    int type, phase;
+    int type, role;    // role: WATER_R, SOLID_R (pressure-coupled), REPEL_R (Eq. 18 only), SKIP_R
   };
   PairAtom *pk;        // local and ghost atoms
   struct PairAcc {
@@ -89,6 +92,7 @@ class PairSPHFluidLJ : public Pair {
 
   template <int KERNEL, int DELTA, int UNI, int DIM> void eval();
   void find_uniform();
+  int role_of(int phase) const;
   template <int KERNEL> void wall_state(const double *);
   void grow(int);
   void allocate();

@@ -849,6 +849,8 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
     return (void *) &smooth_wanted;
   }
   if (strcmp(str, "G") == 0) return (void *) G;
+  dim = 2;
+  if (strcmp(str, "h") == 0) return (void *) h;    // smoothing length per type pair
   return nullptr;
 }
 

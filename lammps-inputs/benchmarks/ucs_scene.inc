@@ -6,6 +6,8 @@
 # platens (-var platen fixed) crack in tension first and peak at 155 MPa instead of
 # 218 MPa (docs/validation_rock.md).
 # Expects dx, t_end, out, hfac, kernel to be set; the including deck adds the fracture fix.
+# ntypes (default 1) atom types: type 1 is the rock matrix (the hydraulic-fracturing decks use
+# 2 for bedding and 3 for water, all created as type 1 and changed by fix cdsph/eps).
 # Material and strengths are index variables: -var E, nu, rho0, c, phi, sigt, v_load override them
 # (cdsph calibrate does).
 units           si
@@ -32,11 +34,12 @@ variable        m equal ${rho0}*${dx}^2
 variable        pt equal 3*${dx}                  # platen thickness
 
 region          box block $(-v_W) $(2*v_W) $(-v_pt-v_H*0.1) $(v_H+v_pt+v_H*0.1) -0.5 0.5 units box
-create_box      1 box
+variable        ntypes index 1
+create_box      ${ntypes} box
 lattice         sq ${dx} origin 0.5 0.5 0.0
 region          all block 0 ${W} -${pt} $(v_H+v_pt) INF INF units box
 create_atoms    1 region all
-mass            1 ${m}
+mass            * ${m}
 reset_atoms     id sort yes
 region          bot block INF INF INF 0 INF INF units box
 region          top block INF INF ${H} INF INF INF units box

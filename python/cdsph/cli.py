@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
+
+import numpy as np
 
 from . import io, metrics
 
@@ -154,6 +157,58 @@ def _drop(args) -> int:
     return 0
 
 
+def _hydrofrac(args) -> int:
+    from . import fsi
+
+    tables = {}
+    for path in args.dat:
+        stem = Path(path).stem.replace("hydrofrac_", "")
+        key = "intact" if stem == "intact" else int(stem)
+        tables[key] = io.read_dat(path)
+    res = fsi.ucs_against_dip(tables)
+    for k, v in res["strength"].items():
+        paper = fsi.PAPER_UCS.get(k)
+        ref = f"  paper {paper / 1e6:.2f} MPa ({paper / fsi.PAPER_UCS['intact']:.0%})" if paper else ""
+        print(f"{str(k):>7}: UCS {v.ucs / 1e6:6.2f} MPa = {res['ratio'][k]:5.1%} of intact at strain "
+              f"{v.strain_at_peak:.5f}, cracks {v.cracks_at_peak[0]} tensile {v.cracks_at_peak[1]} shear{ref}")
+    if args.output:
+        from . import plots
+
+        print("wrote", plots.ucs_dip(res, args.output))
+    if args.cracks:
+        from . import plots
+
+        frames = {}
+        for path in args.dat:
+            dump = Path(path).with_suffix(".dump")
+            if dump.exists():
+                frames[Path(path).stem] = io.read_dump(dump)[-1]
+        print("wrote", plots.crack_pattern(frames, args.cracks))
+    return 0
+
+
+def _flume(args) -> int:
+    from . import fsi
+
+    tab = io.read_dat(args.dat)
+    s_front = args.drop / np.sin(np.radians(args.angle))
+    f = fsi.flume(tab, s_front, args.angle, args.mu)
+    print(f"block on the plate: a = {f.accel:.4f} m/s2 (Coulomb {f.accel_coulomb:.4f}, "
+          f"{f.accel / f.accel_coulomb - 1:+.2%}), max |v - at|/(at) = {f.slide_max_rel_err:.2%} "
+          f"until the water (t = {f.t_entry:.3f} s, v = {f.v_entry:.3f} m/s)")
+    print(f"after entry: along-slope acceleration {f.decel_after:.3f} m/s2 over 0.05 s; tongue "
+          f"highest {f.tongue_max:.4f} m above the still water at x = {f.tongue_x_at_max:.3f} m, "
+          f"t = {f.t_tongue_max:.3f} s")
+    if args.output:
+        from . import plots
+
+        dump = Path(args.dat).with_suffix(".dump")
+        frames = io.read_dump(dump) if dump.exists() else []
+        print("wrote", plots.flume(tab, frames, args.output, s_front, args.angle, args.mu,
+                                   times=args.times))
+    return 0
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="cdsph", description="CDSPH for LAMMPS post-processing")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -191,6 +246,19 @@ def main(argv=None) -> int:
     dr.add_argument("--zeta", type=float, help="damping of the run: compare with the spring-dashpot")
     dr.add_argument("-o", "--output")
     dr.set_defaults(func=_drop)
+    hf = sub.add_parser("hydrofrac", help="UCS against bedding dip of the hydrofrac decks")
+    hf.add_argument("dat", nargs="+", help="hydrofrac_intact.dat hydrofrac_<dip>.dat ...")
+    hf.add_argument("-o", "--output", help="PNG of UCS against dip")
+    hf.add_argument("--cracks", help="PNG of the final crack patterns (from the .dump beside each .dat)")
+    hf.set_defaults(func=_hydrofrac)
+    fl = sub.add_parser("flume", help="impulse wave: block against Coulomb, tongue, snapshots")
+    fl.add_argument("dat")
+    fl.add_argument("--drop", type=float, default=0.45, help="block height above the water (m)")
+    fl.add_argument("--angle", type=float, default=60.0)
+    fl.add_argument("--mu", type=float, default=0.2)
+    fl.add_argument("--times", type=float, nargs="*", default=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8])
+    fl.add_argument("-o", "--output")
+    fl.set_defaults(func=_flume)
     c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
     c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
     c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")

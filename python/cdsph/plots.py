@@ -165,3 +165,100 @@ def drop(tab, out: str | Path, title: str | None = None) -> Path:
     if title:
         ax.set_title(title)
     return _save(fig, out)
+
+
+def ucs_dip(result: dict, out: str | Path, paper: dict | None = None) -> Path:
+    """UCS against bedding dip (first peak), as a fraction of the intact double-flaw sample, beside
+    the paper's two printed ratios (60 deg 41%, 90 deg 97%)."""
+    from . import fsi
+
+    paper = fsi.PAPER_UCS if paper is None else paper
+    ratio = result["ratio"]
+    dips = [d for d in fsi.DIPS if d in ratio]
+    fig, (ax, axa) = plt.subplots(1, 2, figsize=(10, 4))
+    ax.plot(dips, [ratio[d] for d in dips], "o-", label="CDSPH for LAMMPS")
+    pd = [d for d in dips if d in paper]
+    ax.plot(pd, [paper[d] / paper["intact"] for d in pd], "ks", mfc="none", ms=9, label="paper (Sec. 3.1)")
+    ax.axhline(1.0, color="0.5", lw=0.8)
+    ax.set_xlabel("bedding dip (deg)")
+    ax.set_ylabel("UCS / UCS(no bedding)")
+    ax.set_xticks(list(fsi.DIPS))
+    ax.legend()
+    st = result["strength"]
+    axa.bar([str(k) for k in st], [v.ucs / 1e6 for v in st.values()])
+    axa.set_ylabel("first-peak stress (MPa)")
+    axa.set_xlabel("sample")
+    return _save(fig, out)
+
+
+def crack_pattern(frames: dict, out: str | Path, ncol: int = 3) -> Path:
+    """Final crack patterns: intact rock grey, bedding tan, tensile cracks orange, shear cracks red,
+    water blue (the paper's Figs. 4-5 colours for the cracks). ``frames``: {title: dump Frame}."""
+    n = len(frames)
+    nrow = (n + ncol - 1) // ncol
+    fig, axs = plt.subplots(nrow, ncol, figsize=(3.0 * ncol, 5.2 * nrow), squeeze=False)
+    for ax in axs.flat:
+        ax.axis("off")
+    for ax, (title, fr) in zip(axs.flat, frames.items()):
+        x, y, t = fr["x"], fr["y"], fr["type"].astype(int)
+        ph, cr = fr["i_phase"].astype(int), fr["i_crack"].astype(int)
+        col = np.where(t == 2, "#d9c08c", "#b0b0b0").astype(object)
+        col[ph == 0] = "#1f77b4"
+        col[cr == 1] = "#ff8c00"
+        col[cr == 2] = "#d62728"
+        ax.scatter(x, y, c=list(col), s=2.0, marker="s", linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_title(f"{title}: {int((cr == 1).sum())} tensile, {int((cr == 2).sum())} shear", fontsize=8)
+    return _save(fig, out)
+
+
+def flume(tab, frames, out: str | Path, s_front: float, angle_deg: float = 60.0, mu: float = 0.2,
+          times=None) -> Path:
+    """Impulse wave: block speed against Coulomb, tongue height and position, and snapshots of the
+    dump frames nearest to ``times`` (water coloured by speed, block black, walls grey)."""
+    from . import contact
+
+    a = contact.coulomb_acceleration(angle_deg, mu)
+    t_entry = np.sqrt(2 * s_front / a)
+    times = list(times) if times is not None else []
+    nsnap = len(times)
+    fig = plt.figure(figsize=(12, 3.6 + 2.6 * ((nsnap + 2) // 3)))
+    gs = fig.add_gridspec(1 + (nsnap + 2) // 3, 3)
+    ax = fig.add_subplot(gs[0, 0])
+    t = np.asarray(tab["time"])
+    ax.plot(t, tab["v_block"], label="block")
+    tt = t[t <= t_entry]
+    ax.plot(tt, a * tt, "k--", label="Coulomb a t")
+    ax.axvline(t_entry, color="0.6", lw=0.8)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("speed along slope (m/s)")
+    ax.legend(fontsize=8)
+    ax2 = fig.add_subplot(gs[0, 1])
+    ax2.plot(t, tab["tongue_height"])
+    ax2.set_xlabel("t (s)")
+    ax2.set_ylabel("tongue height above still water (m)")
+    ax3 = fig.add_subplot(gs[0, 2])
+    ax3.plot(t, tab["tongue_x"])
+    ax3.set_xlabel("t (s)")
+    ax3.set_ylabel("tongue x (m)")
+    if frames:
+        dt_step = None
+        steps = np.array([f.step for f in frames])
+        if len(steps) > 1 and t[-1] > 0:
+            dt_step = t[-1] / max(steps[-1], 1) if steps[-1] else None
+        for k, tm in enumerate(times):
+            axs = fig.add_subplot(gs[1 + k // 3, k % 3])
+            i = int(np.argmin(np.abs(steps * (dt_step or 0) - tm)))
+            fr = frames[i]
+            ty = fr["type"].astype(int)
+            w = ty == 1
+            sp = np.hypot(fr["vx"], fr["vy"])
+            axs.scatter(fr["x"][ty >= 3], fr["y"][ty >= 3], s=0.5, c="0.6")
+            axs.scatter(fr["x"][ty == 2], fr["y"][ty == 2], s=1.5, c="k")
+            sc = axs.scatter(fr["x"][w], fr["y"][w], s=1.5, c=sp[w], cmap="viridis", vmin=0, vmax=3)
+            axs.set_aspect("equal")
+            axs.set_xlim(-0.1, 1.1)
+            axs.set_ylim(-0.05, 0.8)
+            axs.set_title(f"t = {fr.step * (dt_step or 0):.2f} s", fontsize=8)
+        fig.colorbar(sc, ax=axs, label="water speed (m/s)")
+    return _save(fig, out)
