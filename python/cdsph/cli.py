@@ -204,8 +204,18 @@ def _flume(args) -> int:
 
         dump = Path(args.dat).with_suffix(".dump")
         frames = io.read_dump(dump) if dump.exists() else []
+        import re
+
+        m = re.search(r"dt = ([0-9.eE+-]+) s", Path(args.dat).read_text())
         print("wrote", plots.flume(tab, frames, args.output, s_front, args.angle, args.mu,
-                                   times=args.times))
+                                   times=args.times, dt=float(m.group(1)) if m else None))
+    return 0
+
+
+def _eps_plot(args) -> int:
+    from . import plots
+
+    print("wrote", plots.eps_contours(io.read_dump(args.dump)[-1], args.output))
     return 0
 
 
@@ -259,6 +269,10 @@ def main(argv=None) -> int:
     fl.add_argument("--times", type=float, nargs="*", default=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8])
     fl.add_argument("-o", "--output")
     fl.set_defaults(func=_flume)
+    ep = sub.add_parser("eps-plot", help="picture of what eps_contours.in selected (its dump)")
+    ep.add_argument("dump")
+    ep.add_argument("-o", "--output", required=True)
+    ep.set_defaults(func=_eps_plot)
     c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
     c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
     c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")

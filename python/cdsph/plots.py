@@ -213,7 +213,7 @@ def crack_pattern(frames: dict, out: str | Path, ncol: int = 3) -> Path:
 
 
 def flume(tab, frames, out: str | Path, s_front: float, angle_deg: float = 60.0, mu: float = 0.2,
-          times=None) -> Path:
+          times=None, dt: float | None = None) -> Path:
     """Impulse wave: block speed against Coulomb, tongue height and position, and snapshots of the
     dump frames nearest to ``times`` (water coloured by speed, block black, walls grey)."""
     from . import contact
@@ -242,10 +242,8 @@ def flume(tab, frames, out: str | Path, s_front: float, angle_deg: float = 60.0,
     ax3.set_xlabel("t (s)")
     ax3.set_ylabel("tongue x (m)")
     if frames:
-        dt_step = None
+        dt_step = dt
         steps = np.array([f.step for f in frames])
-        if len(steps) > 1 and t[-1] > 0:
-            dt_step = t[-1] / max(steps[-1], 1) if steps[-1] else None
         for k, tm in enumerate(times):
             axs = fig.add_subplot(gs[1 + k // 3, k % 3])
             i = int(np.argmin(np.abs(steps * (dt_step or 0) - tm)))
@@ -261,4 +259,22 @@ def flume(tab, frames, out: str | Path, s_front: float, angle_deg: float = 60.0,
             axs.set_ylim(-0.05, 0.8)
             axs.set_title(f"t = {fr.step * (dt_step or 0):.2f} s", fontsize=8)
         fig.colorbar(sc, ax=axs, label="water speed (m/s)")
+    return _save(fig, out)
+
+
+def eps_contours(frame, out: str | Path) -> Path:
+    """What each fix cdsph/eps contour of lammps-inputs/examples/eps_contours.in selected: the
+    particles coloured by type (1 untouched, 2-8 one per contour)."""
+    names = {1: "untouched", 2: "segment", 3: "polyline", 4: "circle", 5: "arc", 6: "disc",
+             7: "polygon", 8: "layers"}
+    fig, ax = plt.subplots(figsize=(9, 6))
+    t = frame["type"].astype(int)
+    for k, name in names.items():
+        m = t == k
+        ax.scatter(frame["x"][m], frame["y"][m], s=1.2, marker="s", linewidths=0,
+                   c="0.85" if k == 1 else f"C{k - 2}", label=f"{name} ({int(m.sum())})")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(markerscale=6, fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     return _save(fig, out)
