@@ -55,7 +55,8 @@ namespace CDSPH {
     return -1;
   }
 
-  inline const char *kernel_name(int k) { return k == WENDLAND ? "wendland" : "cubic"; }
+  inline const char *kernel_name(int k)
+  { return k == WENDLAND ? "wendland" : "cubic"; }
 
   // normalisation sigma_d (without the 1/h^d factor)
   inline double kernel_sigma(int kernel, int dim)
@@ -168,7 +169,8 @@ namespace CDSPH {
 
   // true when the time step dt exceeds a style's stability limit; a deck that sets dt by the
   // style's own formula lands on the limit up to the last digit, which is not a violation
-  inline bool timestep_exceeds(double dt, double limit) { return dt > limit * (1.0 + 1.0e-6); }
+  inline bool timestep_exceeds(double dt, double limit)
+  { return dt > limit * (1.0 + 1.0e-6); }
 
   // Tait equation of state P = B ((rho/rho0)^7 - 1), B = c0^2 rho0 / 7
   inline double tait_pressure(double rho, double rho0, double B)
@@ -191,13 +193,15 @@ namespace CDSPH {
                  "'fix state all property/atom {}_{} ghost yes'",
                  who, want_int ? "integer" : "floating-point", name, kind, name);
     if (need_ghost && !ghost)
-      error->all(FLERR, "{} requires per-atom '{}' on ghost atoms: use 'ghost yes' in fix property/atom",
+      error->all(FLERR,
+                 "{} requires per-atom '{}' on ghost atoms: use 'ghost yes' in fix property/atom",
                  who, name);
     return idx;
   }
 
   // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values
-  inline void write_pair_values(FILE *fp, int n, int **setflag, std::initializer_list<double **> arrays)
+  inline void write_pair_values(FILE *fp, int n, int **setflag,
+                                std::initializer_list<double **> arrays)
   {
     std::vector<double> buf;
     for (int i = 1; i <= n; i++)
@@ -210,8 +214,9 @@ namespace CDSPH {
       }
   }
 
-  inline void read_pair_values(FILE *fp, int n, int **setflag, std::initializer_list<double **> arrays,
-                               int me, MPI_Comm world, Error *error)
+  inline void read_pair_values(FILE *fp, int n, int **setflag,
+                               std::initializer_list<double **> arrays, int me, MPI_Comm world,
+                               Error *error)
   {
     std::vector<double> buf(arrays.size());
     for (int i = 1; i <= n; i++)
@@ -219,7 +224,8 @@ namespace CDSPH {
         if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
         MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
         if (!setflag[i][j]) continue;
-        if (me == 0) utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
+        if (me == 0)
+          utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
         MPI_Bcast(buf.data(), (int) buf.size(), MPI_DOUBLE, 0, world);
         int k = 0;
         for (auto a : arrays) a[i][j] = buf[k++];

@@ -28,13 +28,15 @@ using namespace CDSPH;
 ComputeSPHProbe::ComputeSPHProbe(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg)
 {
   if (narg < 9) utils::missing_cmd_args(FLERR, "compute sph/probe (x y z h rho0 c0)", error);
-  if (!atom->rho_flag) error->all(FLERR, "Compute sph/probe requires atom_style sph (per-atom rho)");
+  if (!atom->rho_flag)
+    error->all(FLERR, "Compute sph/probe requires atom_style sph (per-atom rho)");
   for (int k = 0; k < 3; k++) xp[k] = utils::numeric(FLERR, arg[3 + k], false, lmp);
   h = utils::numeric(FLERR, arg[6], false, lmp);
   rho0 = utils::numeric(FLERR, arg[7], false, lmp);
   c0 = utils::numeric(FLERR, arg[8], false, lmp);
   if (h <= 0.0) error->all(FLERR, "Compute sph/probe: h must be > 0 (m), got {}", arg[6]);
-  if (rho0 <= 0.0) error->all(FLERR, "Compute sph/probe: rho0 must be > 0 (kg/m^3), got {}", arg[7]);
+  if (rho0 <= 0.0)
+    error->all(FLERR, "Compute sph/probe: rho0 must be > 0 (kg/m^3), got {}", arg[7]);
   if (c0 <= 0.0) error->all(FLERR, "Compute sph/probe: c0 must be > 0 (m/s), got {}", arg[8]);
   B = c0 * c0 * rho0 / 7.0;
   kernel = CUBIC;
@@ -59,9 +61,7 @@ ComputeSPHProbe::ComputeSPHProbe(LAMMPS *lmp, int narg, char **arg) : Compute(lm
 }
 
 ComputeSPHProbe::~ComputeSPHProbe()
-{
-  delete[] vector;
-}
+{ delete[] vector; }
 
 void ComputeSPHProbe::compute_vector()
 {

@@ -60,9 +60,7 @@ enum { SETUP_W, TIME_W };
 enum { SEGMENT, POLYLINE, CIRCLE, ARC, DISC, POLYGON, LAYERS };
 
 static const char *action_name(int a)
-{
-  return a == DP_A ? "dp" : (a == TYPE_A ? "type" : (a == WATER_A ? "water" : "delete"));
-}
+{ return a == DP_A ? "dp" : (a == TYPE_A ? "type" : (a == WATER_A ? "water" : "delete")); }
 
 /* ---------------------------------------------------------------------- */
 
@@ -172,7 +170,8 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
     newtype = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     pressure = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
     if (pressure < 0.0)
-      error->all(FLERR, "Fix cdsph/eps water: expected a pressure >= 0 (Pa), got {}", arg[iarg + 2]);
+      error->all(FLERR, "Fix cdsph/eps water: expected a pressure >= 0 (Pa), got {}",
+                 arg[iarg + 2]);
     iarg += 3;
   } else
     error->all(FLERR, "Fix cdsph/eps: unknown action '{}', expected dp, type, water or delete", a);
@@ -211,13 +210,15 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
       need(3, (k + " (xc yc r)").c_str());
       c.kind = (k == "circle") ? CIRCLE : DISC;
       nums(c, iarg + 1, 3);
-      if (c.p[2] <= 0.0) error->all(FLERR, "Fix cdsph/eps {}: radius must be > 0, got {}", k, arg[iarg + 3]);
+      if (c.p[2] <= 0.0)
+        error->all(FLERR, "Fix cdsph/eps {}: radius must be > 0, got {}", k, arg[iarg + 3]);
       iarg += 4;
     } else if (k == "arc") {
       need(5, "arc (xc yc r a1 a2)");
       c.kind = ARC;
       nums(c, iarg + 1, 5);
-      if (c.p[2] <= 0.0) error->all(FLERR, "Fix cdsph/eps arc: radius must be > 0, got {}", arg[iarg + 3]);
+      if (c.p[2] <= 0.0)
+        error->all(FLERR, "Fix cdsph/eps arc: radius must be > 0, got {}", arg[iarg + 3]);
       iarg += 6;
     } else if (k == "layers") {
       need(5, "layers (dip spacing thickness x0 y0)");
@@ -264,8 +265,9 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
     if (k != "radius" && k != "at" && k != "region") contours.push_back(c);
   }
   if (contours.empty())
-    error->all(FLERR, "Fix cdsph/eps: no contour given (segment, polyline, circle, arc, disc, "
-                      "polygon or layers)");
+    error->all(FLERR,
+               "Fix cdsph/eps: no contour given (segment, polyline, circle, arc, disc, "
+               "polygon or layers)");
   size_vector = 1 + (int) contours.size();
   counts.assign(size_vector, 0.0);
 }
@@ -273,9 +275,7 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
 FixCDSPHEPS::~FixCDSPHEPS() = default;
 
 int FixCDSPHEPS::setmask()
-{
-  return PRE_EXCHANGE | END_OF_STEP;
-}
+{ return PRE_EXCHANGE | END_OF_STEP; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -307,8 +307,10 @@ void FixCDSPHEPS::init()
     if (hh && dim == 2)
       for (int i = 1; i <= atom->ntypes; i++) hmax = MAX(hmax, hh[i][i]);
     if (hmax <= 0.0)
-      error->all(FLERR, "Fix cdsph/eps {}: give 'radius R': no pair style sph/rock-damage or "
-                        "sph/fluid-lj with a smoothing length h to default to", id);
+      error->all(FLERR,
+                 "Fix cdsph/eps {}: give 'radius R': no pair style sph/rock-damage or "
+                 "sph/fluid-lj with a smoothing length h to default to",
+                 id);
     radius = hmax;
   }
 
@@ -319,8 +321,10 @@ void FixCDSPHEPS::init()
     auto r0 = p ? (double *) p->extract("rho0", dim) : nullptr;
     auto cc = p ? (double *) p->extract("c0", dim) : nullptr;
     if (!r0 || !cc || r0[newtype] <= 0.0 || cc[newtype] <= 0.0)
-      error->all(FLERR, "Fix cdsph/eps water: type {} needs rho0 and c0 from a pair_coeff of pair "
-                        "style sph/fluid-lj", newtype);
+      error->all(FLERR,
+                 "Fix cdsph/eps water: type {} needs rho0 and c0 from a pair_coeff of pair "
+                 "style sph/fluid-lj",
+                 newtype);
     const double B = cc[newtype] * cc[newtype] * r0[newtype] / 7.0;
     water_rho = r0[newtype] * pow(1.0 + pressure / B, 1.0 / 7.0);
   }
@@ -329,9 +333,7 @@ void FixCDSPHEPS::init()
 /* ---------------------------------------------------------------------- */
 
 double FixCDSPHEPS::now() const
-{
-  return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt;
-}
+{ return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt; }
 
 void FixCDSPHEPS::setup_pre_exchange()
 {
@@ -429,8 +431,9 @@ void FixCDSPHEPS::act()
 
   // report, and warn about contours outside the box or selecting nothing
   if (comm->me == 0) {
-    std::string msg = fmt::format("  fix cdsph/eps {} ({}, R_s = {:.6g} m) at t = {:.6g} s: {} particles",
-                                  id, action_name(action), radius, now(), (bigint) counts[0]);
+    std::string msg =
+        fmt::format("  fix cdsph/eps {} ({}, R_s = {:.6g} m) at t = {:.6g} s: {} particles", id,
+                    action_name(action), radius, now(), (bigint) counts[0]);
     for (int k = 0; k < nc; k++)
       msg += fmt::format("{} {} {}", k ? "," : " (", contours[k].name, (bigint) counts[k + 1]);
     utils::logmesg(lmp, msg + ")\n");
@@ -460,8 +463,10 @@ void FixCDSPHEPS::act()
                          id, k + 1, c.name);
       }
       if (counts[k + 1] == 0.0)
-        error->warning(FLERR, "Fix cdsph/eps {}: contour {} ({}) selected no particle (0 of the "
-                              "group's rock particles)", id, k + 1, c.name);
+        error->warning(FLERR,
+                       "Fix cdsph/eps {}: contour {} ({}) selected no particle (0 of the "
+                       "group's rock particles)",
+                       id, k + 1, c.name);
     }
   }
 }
@@ -469,9 +474,7 @@ void FixCDSPHEPS::act()
 /* ---------------------------------------------------------------------- */
 
 double FixCDSPHEPS::compute_vector(int n)
-{
-  return counts[n];
-}
+{ return counts[n]; }
 
 void FixCDSPHEPS::write_restart(FILE *fp)
 {

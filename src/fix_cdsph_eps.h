@@ -41,21 +41,21 @@ class FixCDSPHEPS : public Fix {
   static bool covers(const Contour &c, double x, double y, double rs);
 
  private:
-  int action;                  // DP_A, TYPE_A, WATER_A, DELETE_A
-  int newtype;                 // type, water
-  double pressure;             // water
-  double newrho0;              // type: d_rho0 and rho (< 0: keep)
-  double radius;               // search radius R_s (< 0: h of the pair style, at init)
-  int when;                    // SETUP_W, TIME_W
-  double t_act;                // TIME_W: physical time to act at
-  int done;                    // acted already (kept in restart files)
+  int action;         // DP_A, TYPE_A, WATER_A, DELETE_A
+  int newtype;        // type, water
+  double pressure;    // water
+  double newrho0;     // type: d_rho0 and rho (< 0: keep)
+  double radius;      // search radius R_s (< 0: h of the pair style, at init)
+  int when;           // SETUP_W, TIME_W
+  double t_act;       // TIME_W: physical time to act at
+  int done;           // acted already (kept in restart files)
   int iregion_flag;
   std::string idregion;
   class Region *region;
   std::vector<Contour> contours;
-  std::vector<double> counts;  // total, then per contour (last action)
+  std::vector<double> counts;    // total, then per contour (last action)
   int phase_index, crack_index, rho0_index, s_index, ds_index;
-  double water_rho;            // density of new water particles
+  double water_rho;    // density of new water particles
 
   void act();
   double now() const;

@@ -42,8 +42,9 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), strength_on(1), smooth(0), rock(nullptr), weibull_flag(0), seed(0), wm(0.0), phase_index(-1),
-    crack_index(-1), wfac_index(-1), s_index(-1), K(nullptr), rho0(nullptr)
+    Fix(lmp, narg, arg), strength_on(1), smooth(0), rock(nullptr), weibull_flag(0), seed(0),
+    wm(0.0), phase_index(-1), crack_index(-1), wfac_index(-1), s_index(-1), K(nullptr),
+    rho0(nullptr)
 {
   const int n = atom->ntypes;
   memory->create(cohesion, n + 1, "cdsph/fracture:cohesion");
@@ -85,7 +86,8 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       }
       iarg += 5;
     } else if (strcmp(arg[iarg], "weibull") == 0) {
-      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/fracture weibull (m seed)", error);
+      if (iarg + 3 > narg)
+        utils::missing_cmd_args(FLERR, "fix cdsph/fracture weibull (m seed)", error);
       wm = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (wm <= 0.0)
@@ -112,12 +114,14 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else
       error->all(FLERR,
-                 "Fix cdsph/fracture: unknown keyword '{}', expected strength, weibull, switch, smooth or every",
+                 "Fix cdsph/fracture: unknown keyword '{}', expected strength, weibull, switch, "
+                 "smooth or every",
                  arg[iarg]);
   }
   int any = 0;
   for (int i = 1; i <= n; i++) any |= typeset[i];
-  if (!any) error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'");
+  if (!any)
+    error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'");
 
   vector_flag = 1;
   size_vector = 2;
@@ -137,9 +141,7 @@ FixCDSPHFracture::~FixCDSPHFracture()
 }
 
 int FixCDSPHFracture::setmask()
-{
-  return END_OF_STEP;
-}
+{ return END_OF_STEP; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -151,8 +153,9 @@ void FixCDSPHFracture::init()
   int flag, cols;
   s_index = atom->find_custom("S", flag, cols);
   if (s_index < 0 || flag != 1 || cols != 6)
-    error->all(FLERR, "Fix cdsph/fracture requires the per-atom array 'S' of 6 columns: include "
-                      "lammps-inputs/cdsph_state.inc");
+    error->all(FLERR,
+               "Fix cdsph/fracture requires the per-atom array 'S' of 6 columns: include "
+               "lammps-inputs/cdsph_state.inc");
   rock = force->pair_match("sph/rock-damage", 0, 0);
   if (!rock) error->all(FLERR, "Fix cdsph/fracture requires pair style sph/rock-damage");
   int dim = 0;
@@ -188,9 +191,7 @@ void FixCDSPHFracture::setup(int /*vflag*/)
 }
 
 void FixCDSPHFracture::end_of_step()
-{
-  check();
-}
+{ check(); }
 
 /* ----------------------------------------------------------------------
    principal stresses (tension positive) in descending order
@@ -270,14 +271,10 @@ int FixCDSPHFracture::modify_param(int narg, char **arg)
 }
 
 double FixCDSPHFracture::compute_vector(int n)
-{
-  return (double) count[n];
-}
+{ return (double) count[n]; }
 
 double FixCDSPHFracture::compute_scalar()
-{
-  return (double) (count[0] + count[1]);
-}
+{ return (double) (count[0] + count[1]); }
 
 int FixCDSPHFracture::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {

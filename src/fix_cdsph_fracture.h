@@ -38,7 +38,7 @@ class FixCDSPHFracture : public Fix {
   double *cohesion, *phi, *tension;    // per type; < 0: not set (type never fails)
   int *typeset;
   int strength_on;
-  int smooth;          // test the kernel-smoothed stress of the rock pair style
+  int smooth;    // test the kernel-smoothed stress of the rock pair style
   class Pair *rock;
   int weibull_flag, seed;
   double wm;

@@ -33,8 +33,8 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0), c0(nullptr),
-    check_every(1), fluid(nullptr), vest_ready(0)
+    Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0),
+    c0(nullptr), check_every(1), fluid(nullptr), vest_ready(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
@@ -53,9 +53,10 @@ FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
         vmax_mode = 2;
         vmax_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
         if (vmax_user <= 0.0)
-          error->all(FLERR,
-                     "Fix cdsph/integrate vmax: expected 'sound', 'off' or a speed > 0 (m/s), got {}",
-                     arg[iarg + 1]);
+          error->all(
+              FLERR,
+              "Fix cdsph/integrate vmax: expected 'sound', 'off' or a speed > 0 (m/s), got {}",
+              arg[iarg + 1]);
       }
       iarg += 2;
     } else if (strcmp(arg[iarg], "check") == 0) {
@@ -123,9 +124,7 @@ void FixCDSPHIntegrate::write_restart(FILE *fp)
 }
 
 void FixCDSPHIntegrate::restart(char *)
-{
-  vest_ready = 1;
-}
+{ vest_ready = 1; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -260,8 +259,8 @@ void FixCDSPHIntegrate::check_state()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
-    const bool finite = std::isfinite(x[i][0]) && std::isfinite(x[i][1]) && std::isfinite(x[i][2]) &&
-        std::isfinite(vsq) && std::isfinite(rho[i]) && rho[i] > 0.0;
+    const bool finite = std::isfinite(x[i][0]) && std::isfinite(x[i][1]) &&
+        std::isfinite(x[i][2]) && std::isfinite(vsq) && std::isfinite(rho[i]) && rho[i] > 0.0;
     if (!finite)
       error->one(FLERR,
                  "Fix cdsph/integrate: the run is diverging at step {}: atom {} (type {}, {}) at "

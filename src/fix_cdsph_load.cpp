@@ -103,23 +103,32 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
       if (mode != 0) error->all(FLERR, "Fix cdsph/load ramp: only with 'velocity'");
       ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (ramp < 0.0)
-        error->all(FLERR, "Fix cdsph/load ramp: expected a duration >= 0 (s), got {}", arg[iarg + 1]);
+        error->all(FLERR, "Fix cdsph/load ramp: expected a duration >= 0 (s), got {}",
+                   arg[iarg + 1]);
     } else if (strcmp(kw, "hold") == 0) {
       hold = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (hold < 1) error->all(FLERR, "Fix cdsph/load hold: expected steps >= 1, got {}", arg[iarg + 1]);
+      if (hold < 1)
+        error->all(FLERR, "Fix cdsph/load hold: expected steps >= 1, got {}", arg[iarg + 1]);
     } else {
       const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (val <= 0.0) error->all(FLERR, "Fix cdsph/load {}: expected a value > 0, got {}", kw, arg[iarg + 1]);
-      if (strcmp(kw, "target") == 0) target = val;
-      else if (strcmp(kw, "gain") == 0) gain = val;
-      else if (strcmp(kw, "vmax") == 0) vmax = val;
-      else if (strcmp(kw, "area") == 0) area = val;
-      else tol = val;
+      if (val <= 0.0)
+        error->all(FLERR, "Fix cdsph/load {}: expected a value > 0, got {}", kw, arg[iarg + 1]);
+      if (strcmp(kw, "target") == 0)
+        target = val;
+      else if (strcmp(kw, "gain") == 0)
+        gain = val;
+      else if (strcmp(kw, "vmax") == 0)
+        vmax = val;
+      else if (strcmp(kw, "area") == 0)
+        area = val;
+      else
+        tol = val;
     }
     iarg += 2;
   }
   if (dir < 0)
-    error->all(FLERR, "Fix cdsph/load velocity needs 'normal x|y|z +|-' to report the face's stress");
+    error->all(FLERR,
+               "Fix cdsph/load velocity needs 'normal x|y|z +|-' to report the face's stress");
   if (area <= 0.0)
     error->all(FLERR, "Fix cdsph/load needs 'area A' (m^2 in 3D, m per unit thickness in 2D)");
   if (mode == 1 && (target <= 0.0 || gain <= 0.0 || vmax <= 0.0))
@@ -135,9 +144,7 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
 }
 
 int FixCDSPHLoad::setmask()
-{
-  return POST_FORCE;
-}
+{ return POST_FORCE; }
 
 void FixCDSPHLoad::init()
 {
@@ -145,9 +152,7 @@ void FixCDSPHLoad::init()
 }
 
 void FixCDSPHLoad::setup(int vflag)
-{
-  post_force(vflag);
-}
+{ post_force(vflag); }
 
 void FixCDSPHLoad::post_force(int /*vflag*/)
 {
@@ -198,9 +203,7 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
 }
 
 double FixCDSPHLoad::compute_scalar()
-{
-  return stress;
-}
+{ return stress; }
 
 double FixCDSPHLoad::compute_vector(int n)
 {

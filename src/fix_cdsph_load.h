@@ -28,19 +28,19 @@ class FixCDSPHLoad : public Fix {
   void restart(char *) override;
 
  private:
-  int mode;              // 0 velocity, 1 servo
-  double vel[3];         // prescribed velocity (velocity mode)
-  int dir;               // servo / reported normal direction (0, 1, 2)
-  double sign;           // outward normal of the loaded face along dir (+1 or -1)
+  int mode;         // 0 velocity, 1 servo
+  double vel[3];    // prescribed velocity (velocity mode)
+  int dir;          // servo / reported normal direction (0, 1, 2)
+  double sign;      // outward normal of the loaded face along dir (+1 or -1)
   double target, gain, vmax, tol;
   int hold, held, stopped;
   double area;
-  int slide;             // 1: the face slides freely along the tangential directions
-  double stress;         // normal reaction stress on the group, compression positive (Pa)
-  double disp;           // travel of the group along dir since the fix was defined (m)
-  double vnow;           // current velocity along dir
-  double ramp;           // velocity mode: duration of the smooth start (s), 0 = none
-  double elapsed;        // time since the fix was defined (s)
+  int slide;         // 1: the face slides freely along the tangential directions
+  double stress;     // normal reaction stress on the group, compression positive (Pa)
+  double disp;       // travel of the group along dir since the fix was defined (m)
+  double vnow;       // current velocity along dir
+  double ramp;       // velocity mode: duration of the smooth start (s), 0 = none
+  double elapsed;    // time since the fix was defined (s)
 };
 
 }    // namespace LAMMPS_NS

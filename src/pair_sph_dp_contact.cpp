@@ -262,7 +262,8 @@ void PairSPHDPContact::settings(int narg, char **arg)
 
 void PairSPHDPContact::coeff(int narg, char **arg)
 {
-  if (narg < 6) utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact (I J kn ks mu d0)", error);
+  if (narg < 6)
+    utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact (I J kn ks mu d0)", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -272,16 +273,20 @@ void PairSPHDPContact::coeff(int narg, char **arg)
   const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
   const double d0_one = utils::numeric(FLERR, arg[5], false, lmp);
   if (kn_one < 0.0)
-    error->all(FLERR, "Pair coeff sph/dp-contact: normal stiffness kn must be >= 0 (0: no contact), got {}",
-               arg[2]);
+    error->all(
+        FLERR,
+        "Pair coeff sph/dp-contact: normal stiffness kn must be >= 0 (0: no contact), got {}",
+        arg[2]);
   if (ks_one < 0.0)
     error->all(FLERR, "Pair coeff sph/dp-contact: shear stiffness ks must be >= 0, got {}", arg[3]);
   if (mu_one < 0.0)
-    error->all(FLERR, "Pair coeff sph/dp-contact: friction coefficient mu must be >= 0, got {}", arg[4]);
+    error->all(FLERR, "Pair coeff sph/dp-contact: friction coefficient mu must be >= 0, got {}",
+               arg[4]);
   if (d0_one <= 0.0)
-    error->all(FLERR,
-               "Pair coeff sph/dp-contact: contact distance d0 = (R_i + R_j)/2 must be > 0 (m), got {}",
-               arg[5]);
+    error->all(
+        FLERR,
+        "Pair coeff sph/dp-contact: contact distance d0 = (R_i + R_j)/2 must be > 0 (m), got {}",
+        arg[5]);
   double zeta_one = 0.0;
   int iarg = 6;
   while (iarg < narg) {
@@ -295,7 +300,8 @@ void PairSPHDPContact::coeff(int narg, char **arg)
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR, "Pair coeff sph/dp-contact: unknown keyword '{}', expected damp", arg[iarg]);
+      error->all(FLERR, "Pair coeff sph/dp-contact: unknown keyword '{}', expected damp",
+                 arg[iarg]);
   }
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -308,7 +314,8 @@ void PairSPHDPContact::coeff(int narg, char **arg)
       setflag[i][j] = 1;
       count++;
     }
-  if (count == 0) error->all(FLERR, "Pair coeff sph/dp-contact: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair coeff sph/dp-contact: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -356,8 +363,9 @@ void PairSPHDPContact::init_style()
       if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
     }
   if (comm->me == 0 && dtmax > 0.0) {
-    utils::logmesg(lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
-                   walls ? "yes" : "no", dtmax);
+    utils::logmesg(
+        lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
+        walls ? "yes" : "no", dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/dp-contact: timestep {} s exceeds the contact limit "
@@ -383,9 +391,7 @@ double PairSPHDPContact::init_one(int i, int j)
 /* ---------------------------------------------------------------------- */
 
 void PairSPHDPContact::write_restart_settings(FILE *fp)
-{
-  fwrite(&walls, sizeof(int), 1, fp);
-}
+{ fwrite(&walls, sizeof(int), 1, fp); }
 
 void PairSPHDPContact::read_restart_settings(FILE *fp)
 {
@@ -421,6 +427,4 @@ void *PairSPHDPContact::extract(const char *str, int &dim)
 }
 
 double PairSPHDPContact::memory_usage()
-{
-  return 0.0;
-}
+{ return 0.0; }

@@ -220,18 +220,18 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
   // one set of pair constants for all type pairs, dimension
   if (uniform_type < 0) find_uniform();
   const int uni = uniform_type > 0;
-#define CDSPH_EVAL_D(K, D)                                                      \
-  if (d3)                                                                        \
-    uni ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>();                               \
-  else                                                                           \
+#define CDSPH_EVAL_D(K, D)                         \
+  if (d3)                                          \
+    uni ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>(); \
+  else                                             \
     uni ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
-#define CDSPH_EVAL_K(K)                                                         \
-  if (!dl) {                                                                     \
-    CDSPH_EVAL_D(K, 0)                                                           \
-  } else if (!hy) {                                                              \
-    CDSPH_EVAL_D(K, 1)                                                           \
-  } else {                                                                       \
-    CDSPH_EVAL_D(K, 2)                                                           \
+#define CDSPH_EVAL_K(K) \
+  if (!dl) {            \
+    CDSPH_EVAL_D(K, 0)  \
+  } else if (!hy) {     \
+    CDSPH_EVAL_D(K, 1)  \
+  } else {              \
+    CDSPH_EVAL_D(K, 2)  \
   }
   if (kernel == WENDLAND) {
     CDSPH_EVAL_K(WENDLAND)
@@ -375,8 +375,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   for (int i = 0; i < nall; i++) {
     if (pk[i].role != SOLID_R) continue;
     const int t = type[i];
-    const double rref =
-        (phase[i] != BOUNDARY && rhoref && rhoref[i] > 0.0) ? rhoref[i] : rho0[t];
+    const double rref = (phase[i] != BOUNDARY && rhoref && rhoref[i] > 0.0) ? rhoref[i] : rho0[t];
     pk[i].irho = 1.0 / pk[i].rho;
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
     pk[i].hrho = 0.0;
@@ -393,7 +392,8 @@ int PairSPHFluidLJ::role_of(int p) const
   if (p == WATER) return WATER_R;
   if (p == BOUNDARY) return SOLID_R;
   if (p == ROCK) return ip_mode ? SOLID_R : SKIP_R;
-  if (p == DP) return dp_mode == DP_PRESSURE ? SOLID_R : (dp_mode == DP_REPULSION ? REPEL_R : SKIP_R);
+  if (p == DP)
+    return dp_mode == DP_PRESSURE ? SOLID_R : (dp_mode == DP_REPULSION ? REPEL_R : SKIP_R);
   return SKIP_R;
 }
 
@@ -479,7 +479,8 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
         // x / r^2 for r < r0, equal and opposite force on the DP; nothing else
         if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
           const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
-          const double fw = ((ri == WATER_R) ? mi : aj.m) * chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
+          const double fw =
+              ((ri == WATER_R) ? mi : aj.m) * chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
           fxi += fw * dx / mi;    // the loop multiplies fxi by m_i
           fyi += fw * dy / mi;
           fzi += fw * dz / mi;
@@ -489,7 +490,9 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
             cj.f[1] -= fw * dy;
             if (DIM == 3) cj.f[2] -= fw * dz;
           }
-          if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fw * dx, fw * dy, fw * dz, dx, dy, dz);
+          if (evflag)
+            ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fw * dx, fw * dy, fw * dz, dx, dy,
+                         dz);
         }
         continue;
       }
@@ -584,7 +587,8 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
         cj.drho += drho_j;
       }
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fx, mimj * fy, mimj * fz, dx, dy, dz);
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fx, mimj * fy, mimj * fz, dx, dy,
+                     dz);
     }
     PairAcc &ci = acc[i];
     ci.f[0] += mi * fxi;
@@ -643,8 +647,8 @@ void PairSPHFluidLJ::allocate()
   memory->create(r0sq, n + 1, n + 1, "pair:r0sq");
   memory->create(chi_set, n + 1, n + 1, "pair:chi_set");
   memory->create(r0_set, n + 1, n + 1, "pair:r0_set");
-  for (double **t : {h, alpha, beta, cut, cutsq, ihsq, wfac, gfac, eta2, avc, avb, musum, dfac, chi, r0,
-                     r0sq, chi_set, r0_set})
+  for (double **t : {h, alpha, beta, cut, cutsq, ihsq, wfac, gfac, eta2, avc, avb, musum, dfac, chi,
+                     r0, r0sq, chi_set, r0_set})
     for (int i = 0; i <= n; i++)
       for (int j = 0; j <= n; j++) t[i][j] = 0.0;
 }
@@ -670,9 +674,10 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj kernel", error);
       kernel = kernel_from_name(arg[iarg + 1]);
       if (kernel < 0)
-        error->all(FLERR,
-                   "Pair style sph/fluid-lj kernel: unknown kernel '{}', expected 'cubic' or 'wendland'",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR,
+            "Pair style sph/fluid-lj kernel: unknown kernel '{}', expected 'cubic' or 'wendland'",
+            arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "delta") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj delta", error);
@@ -741,9 +746,10 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "none") == 0)
         dp_mode = DP_NONE;
       else
-        error->all(FLERR,
-                   "Pair style sph/fluid-lj dp: expected 'repulsion', 'pressure' or 'none', got '{}'",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR,
+            "Pair style sph/fluid-lj dp: expected 'repulsion', 'pressure' or 'none', got '{}'",
+            arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR,
@@ -790,7 +796,8 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   if (c0_one <= 0.0)
     error->all(FLERR, "Pair coeff sph/fluid-lj: c0 must be > 0 (m/s), got {}", c0_one);
   if (h_one <= 0.0)
-    error->all(FLERR, "Pair coeff sph/fluid-lj: h must be > 0 (smoothing length, m), got {}", h_one);
+    error->all(FLERR, "Pair coeff sph/fluid-lj: h must be > 0 (smoothing length, m), got {}",
+               h_one);
 
   double alpha_one = 0.02, beta_one = 0.0, mu_one = 1.0e-3, chi_one = -1.0, r0_one = -1.0;
   int iarg = 5;
@@ -799,9 +806,10 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
       utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/fluid-lj ") + arg[iarg], error);
     if (strcmp(arg[iarg], "alpha") && strcmp(arg[iarg], "beta") && strcmp(arg[iarg], "mu") &&
         strcmp(arg[iarg], "chi") && strcmp(arg[iarg], "r0"))
-      error->all(FLERR,
-                 "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
-                 arg[iarg]);
+      error->all(
+          FLERR,
+          "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
+          arg[iarg]);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "alpha") == 0)
       alpha_one = val;
@@ -814,10 +822,12 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
     else if (strcmp(arg[iarg], "r0") == 0)
       r0_one = val;
     else
-      error->all(FLERR,
-                 "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
-                 arg[iarg]);
-    if (val < 0.0) error->all(FLERR, "Pair coeff sph/fluid-lj: {} must be >= 0, got {}", arg[iarg], val);
+      error->all(
+          FLERR,
+          "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
+          arg[iarg]);
+    if (val < 0.0)
+      error->all(FLERR, "Pair coeff sph/fluid-lj: {} must be >= 0, got {}", arg[iarg], val);
     iarg += 2;
   }
 
@@ -836,7 +846,8 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Pair coeff sph/fluid-lj: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair coeff sph/fluid-lj: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -875,7 +886,8 @@ void PairSPHFluidLJ::init_style()
     gsource = std::string("fix ") + gfix[0]->id;
   }
   if (xsph_eps > 0.0 && modify->get_fix_by_style("^cdsph/integrate$").empty() && comm->me == 0)
-    error->warning(FLERR, "Pair style sph/fluid-lj xsph {} has no effect without fix cdsph/integrate",
+    error->warning(FLERR,
+                   "Pair style sph/fluid-lj xsph {} has no effect without fix cdsph/integrate",
                    xsph_eps);
 
   // Courant limit dt <= 0.15 h / c0 for the water types in use: measured on the dam break with
@@ -889,13 +901,14 @@ void PairSPHFluidLJ::init_style()
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
   if (comm->me == 0 && dtmax > 0.0) {
-    utils::logmesg(lmp,
-                   "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, IPs {}, DPs {}, "
-                   "gravity from {}; Courant limit {} h/c0 = {:.6g} s\n",
-                   kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
-                   xsph_eps, noslip ? "no-slip" : "free-slip", ip_mode ? "pressure" : "none",
-                   dp_mode == DP_PRESSURE ? "pressure" : (dp_mode == DP_REPULSION ? "repulsion" : "none"),
-                   gsource, CFL_MAX, dtmax);
+    utils::logmesg(
+        lmp,
+        "  sph/fluid-lj: kernel {}, delta {}{}, xsph {}, {} walls, IPs {}, DPs {}, "
+        "gravity from {}; Courant limit {} h/c0 = {:.6g} s\n",
+        kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
+        xsph_eps, noslip ? "no-slip" : "free-slip", ip_mode ? "pressure" : "none",
+        dp_mode == DP_PRESSURE ? "pressure" : (dp_mode == DP_REPULSION ? "repulsion" : "none"),
+        gsource, CFL_MAX, dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
@@ -945,9 +958,10 @@ double PairSPHFluidLJ::init_one(int i, int j)
 
 void PairSPHFluidLJ::write_restart_settings(FILE *fp)
 {
-  double s[11] = {(double) kernel,       delta,   (double) hydro_flag, xsph_eps,
-                  (double) noslip,       (double) gravity_mode, gexp[0], gexp[1],
-                  gexp[2],               (double) ip_mode,      (double) dp_mode};
+  double s[11] = {(double) kernel,  delta,           (double) hydro_flag,
+                  xsph_eps,         (double) noslip, (double) gravity_mode,
+                  gexp[0],          gexp[1],         gexp[2],
+                  (double) ip_mode, (double) dp_mode};
   fwrite(s, sizeof(double), 11, fp);
 }
 

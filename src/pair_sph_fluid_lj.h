@@ -63,10 +63,10 @@ class PairSPHFluidLJ : public Pair {
   // per type pair, derived in init_one for the hot loop
   double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac, **r0sq;
 
-  int phase_index;     // index of i_phase in atom->ivector
-  int rho0_index;      // index of d_rho0 in atom->dvector (-1: none; solids then use the type's rho0)
+  int phase_index;    // index of i_phase in atom->ivector
+  int rho0_index;    // index of d_rho0 in atom->dvector (-1: none; solids then use the type's rho0)
   int nmax;
-  double *pres;        // pressure of local and ghost atoms
+  double *pres;    // pressure of local and ghost atoms
   // what the pair loop reads of atom j inside the cutoff, packed into one 80-byte record
   struct PairAtom {
     double m;        // mass in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
@@ -77,7 +77,7 @@ class PairSPHFluidLJ : public Pair {
     double hrho;     // -rho0 d rho / d P = -rho0 rho / (7 (B + P)) (Tait), for the hydrostatic part
     int type, role;    // role: WATER_R, SOLID_R (pressure-coupled), REPEL_R (Eq. 18 only), SKIP_R
   };
-  PairAtom *pk;        // local and ghost atoms
+  PairAtom *pk;    // local and ghost atoms
   struct PairAcc {
     double f[3], drho;
   };

@@ -42,7 +42,6 @@ using namespace CDSPH;
 
 enum { COMM_S, COMM_B };
 
-
 static inline void full3(const double *s, double m[3][3])
 {
   m[0][0] = s[0];
@@ -58,7 +57,8 @@ static inline void full3(const double *s, double m[3][3])
 PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
 {
   if (!atom->rho_flag || !atom->vest_flag)
-    error->all(FLERR, "Pair style sph/rock-damage requires atom_style sph (per-atom rho, drho, vest)");
+    error->all(FLERR,
+               "Pair style sph/rock-damage requires atom_style sph (per-atom rho, drho, vest)");
   restartinfo = 1;
   single_enable = 0;
   kernel = CUBIC;
@@ -371,109 +371,112 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   const bool art4 = (art_n == 4.0);
   const bool art_excess = (art_form == ART_EXCESS);
   auto pass2 = [&](auto ndc) {
-  constexpr int ND = decltype(ndc)::value;
-  for (int n = 0; n < npairs; n++) {
-    const RockPair &p = pairs[n];
-    const int i = p.i, j = p.j;
-    const int itype = type[i], jtype = type[j];
-    const double *d = p.d;
-    const double F = p.F;
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const double mj = rmass ? rmass[j] : mass[jtype];
-    double vdotr = 0.0;
-    for (int a = 0; a < ND; a++) vdotr += (v[i][a] - v[j][a]) * d[a];
-    double pv = 0.0;
-    if (vdotr < 0.0) {
-      const double hij = h[itype][jtype];
-      const double muab = hij * vdotr / (p.rsq + 0.01 * hij * hij);
-      const double cbar = 0.5 * (cp[itype] + cp[jtype]);
-      pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
-          (0.5 * (rho[i] + rho[j]));
-    }
-    // artificial stress factor f^n with f = W(r)/W(dp)
-    double fn = 0.0;
-    if (art_eps > 0.0) {
-      const double q = p.w * iwdp[itype][jtype];
-      if (art4) {
-        const double q2 = q * q;
-        fn = q2 * q2;
-      } else
-        fn = pow(q, art_n);
-      // excess form: only the part of f^n above its value at the initial spacing, so that the
-      // term vanishes on the undisturbed lattice and does not change the resolved stiffness
-      if (art_excess) fn = (fn > 1.0) ? fn - 1.0 : 0.0;
-    }
-    // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
-    const double *sa = srho[i], *sb = srho[j], *ra = rart[i], *rb = rart[j];
-    const double mimjF = mi * mj * F;
-    double fx, fy, fz;
-    if (correct) {
-      // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
-      const double *ba = bcorr[i], *bb = bcorr[j];
-      double t[6];
-      if (ND == 2) {    // t_zz, t_xz, t_yz do not enter the in-plane force
-        t[0] = (ra[0] + rb[0]) * fn - pv;
-        t[1] = (ra[1] + rb[1]) * fn - pv;
-        t[3] = (ra[3] + rb[3]) * fn;
-      } else {
-        for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
-        t[0] -= pv;
-        t[1] -= pv;
-        t[2] -= pv;
+    constexpr int ND = decltype(ndc)::value;
+    for (int n = 0; n < npairs; n++) {
+      const RockPair &p = pairs[n];
+      const int i = p.i, j = p.j;
+      const int itype = type[i], jtype = type[j];
+      const double *d = p.d;
+      const double F = p.F;
+      const double mi = rmass ? rmass[i] : mass[itype];
+      const double mj = rmass ? rmass[j] : mass[jtype];
+      double vdotr = 0.0;
+      for (int a = 0; a < ND; a++) vdotr += (v[i][a] - v[j][a]) * d[a];
+      double pv = 0.0;
+      if (vdotr < 0.0) {
+        const double hij = h[itype][jtype];
+        const double muab = hij * vdotr / (p.rsq + 0.01 * hij * hij);
+        const double cbar = 0.5 * (cp[itype] + cp[jtype]);
+        pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
+            (0.5 * (rho[i] + rho[j]));
       }
-      if (ND == 2) {
-        const double ga0 = ba[0] * d[0] + ba[3] * d[1], ga1 = ba[3] * d[0] + ba[1] * d[1];
-        const double gb0 = bb[0] * d[0] + bb[3] * d[1], gb1 = bb[3] * d[0] + bb[1] * d[1];
-        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + sa[0] * ga0 + sa[3] * ga1 + sb[0] * gb0 +
-                      sb[3] * gb1);
-        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + sa[3] * ga0 + sa[1] * ga1 + sb[3] * gb0 +
-                      sb[1] * gb1);
-        fz = 0.0;
-      } else {
-        const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
-                              ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
-                              ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
-        const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
-                              bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
-                              bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
-        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
-                      sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
-        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
-                      sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
-        fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
-                      sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
+      // artificial stress factor f^n with f = W(r)/W(dp)
+      double fn = 0.0;
+      if (art_eps > 0.0) {
+        const double q = p.w * iwdp[itype][jtype];
+        if (art4) {
+          const double q2 = q * q;
+          fn = q2 * q2;
+        } else
+          fn = pow(q, art_n);
+        // excess form: only the part of f^n above its value at the initial spacing, so that the
+        // term vanishes on the undisturbed lattice and does not change the resolved stiffness
+        if (art_excess) fn = (fn > 1.0) ? fn - 1.0 : 0.0;
       }
-    } else {
-      if (ND == 2) {
-        const double t0 = sa[0] + sb[0] + (ra[0] + rb[0]) * fn - pv;
-        const double t1 = sa[1] + sb[1] + (ra[1] + rb[1]) * fn - pv;
-        const double t3 = sa[3] + sb[3] + (ra[3] + rb[3]) * fn;
-        fx = mimjF * (t0 * d[0] + t3 * d[1]);
-        fy = mimjF * (t3 * d[0] + t1 * d[1]);
-        fz = 0.0;
-      } else {
+      // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
+      const double *sa = srho[i], *sb = srho[j], *ra = rart[i], *rb = rart[j];
+      const double mimjF = mi * mj * F;
+      double fx, fy, fz;
+      if (correct) {
+        // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
+        const double *ba = bcorr[i], *bb = bcorr[j];
         double t[6];
-        for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
-        t[0] -= pv;
-        t[1] -= pv;
-        t[2] -= pv;
-        fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
-        fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
-        fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
+        if (ND == 2) {    // t_zz, t_xz, t_yz do not enter the in-plane force
+          t[0] = (ra[0] + rb[0]) * fn - pv;
+          t[1] = (ra[1] + rb[1]) * fn - pv;
+          t[3] = (ra[3] + rb[3]) * fn;
+        } else {
+          for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
+          t[0] -= pv;
+          t[1] -= pv;
+          t[2] -= pv;
+        }
+        if (ND == 2) {
+          const double ga0 = ba[0] * d[0] + ba[3] * d[1], ga1 = ba[3] * d[0] + ba[1] * d[1];
+          const double gb0 = bb[0] * d[0] + bb[3] * d[1], gb1 = bb[3] * d[0] + bb[1] * d[1];
+          fx = mimjF *
+              (t[0] * d[0] + t[3] * d[1] + sa[0] * ga0 + sa[3] * ga1 + sb[0] * gb0 + sb[3] * gb1);
+          fy = mimjF *
+              (t[3] * d[0] + t[1] * d[1] + sa[3] * ga0 + sa[1] * ga1 + sb[3] * gb0 + sb[1] * gb1);
+          fz = 0.0;
+        } else {
+          const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
+                                ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
+                                ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
+          const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
+                                bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
+                                bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
+          fx = mimjF *
+              (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
+               sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
+          fy = mimjF *
+              (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
+               sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
+          fz = mimjF *
+              (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
+               sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
+        }
+      } else {
+        if (ND == 2) {
+          const double t0 = sa[0] + sb[0] + (ra[0] + rb[0]) * fn - pv;
+          const double t1 = sa[1] + sb[1] + (ra[1] + rb[1]) * fn - pv;
+          const double t3 = sa[3] + sb[3] + (ra[3] + rb[3]) * fn;
+          fx = mimjF * (t0 * d[0] + t3 * d[1]);
+          fy = mimjF * (t3 * d[0] + t1 * d[1]);
+          fz = 0.0;
+        } else {
+          double t[6];
+          for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
+          t[0] -= pv;
+          t[1] -= pv;
+          t[2] -= pv;
+          fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
+          fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
+          fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
+        }
       }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (!correct) drho[i] += mj * vdotr * F;
+      if (pair_j || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        if (!correct) drho[j] += mi * vdotr * F;
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
     }
-    f[i][0] += fx;
-    f[i][1] += fy;
-    f[i][2] += fz;
-    if (!correct) drho[i] += mj * vdotr * F;
-    if (pair_j || j < nlocal) {
-      f[j][0] -= fx;
-      f[j][1] -= fy;
-      f[j][2] -= fz;
-      if (!correct) drho[j] += mi * vdotr * F;
-    }
-    if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
-  }
   };
   if (dim == 2)
     pass2(std::integral_constant<int, 2>{});
@@ -599,7 +602,8 @@ void PairSPHRockDamage::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "kernel") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage kernel", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage kernel", error);
       kernel = kernel_from_name(arg[iarg + 1]);
       if (kernel < 0)
         error->all(FLERR,
@@ -613,15 +617,17 @@ void PairSPHRockDamage::settings(int narg, char **arg)
       art_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       art_n = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
       if (art_eps < 0.0 || art_eps > 1.0)
-        error->all(FLERR,
-                   "Pair style sph/rock-damage artstress: expected epsilon in [0,1] (0 off), got {}",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR,
+            "Pair style sph/rock-damage artstress: expected epsilon in [0,1] (0 off), got {}",
+            arg[iarg + 1]);
       if (art_n <= 0.0)
         error->all(FLERR, "Pair style sph/rock-damage artstress: expected exponent n > 0, got {}",
                    arg[iarg + 2]);
       iarg += 3;
     } else if (strcmp(arg[iarg], "artform") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage artform", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/rock-damage artform", error);
       if (strcmp(arg[iarg + 1], "monaghan") == 0)
         art_form = ART_MONAGHAN;
       else if (strcmp(arg[iarg + 1], "excess") == 0)
@@ -639,9 +645,10 @@ void PairSPHRockDamage::settings(int narg, char **arg)
       else if (strcmp(arg[iarg + 1], "standard") == 0)
         correct = 0;
       else
-        error->all(FLERR,
-                   "Pair style sph/rock-damage gradient: expected 'corrected' or 'standard', got '{}'",
-                   arg[iarg + 1]);
+        error->all(
+            FLERR,
+            "Pair style sph/rock-damage gradient: expected 'corrected' or 'standard', got '{}'",
+            arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR,
@@ -657,7 +664,8 @@ void PairSPHRockDamage::settings(int narg, char **arg)
 
 void PairSPHRockDamage::coeff(int narg, char **arg)
 {
-  if (narg < 6) utils::missing_cmd_args(FLERR, "pair_coeff sph/rock-damage (I J rho0 E nu h)", error);
+  if (narg < 6)
+    utils::missing_cmd_args(FLERR, "pair_coeff sph/rock-damage (I J rho0 E nu h)", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -669,19 +677,22 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
   if (rho0_one <= 0.0)
     error->all(FLERR, "Pair coeff sph/rock-damage: rho0 must be > 0 (kg/m^3), got {}", arg[2]);
   if (e_one <= 0.0)
-    error->all(FLERR, "Pair coeff sph/rock-damage: Young's modulus E must be > 0 (Pa), got {}", arg[3]);
+    error->all(FLERR, "Pair coeff sph/rock-damage: Young's modulus E must be > 0 (Pa), got {}",
+               arg[3]);
   if (nu_one <= -1.0 || nu_one >= 0.5)
     error->all(FLERR, "Pair coeff sph/rock-damage: Poisson ratio nu must be in (-1, 0.5), got {}",
                arg[4]);
   if (h_one <= 0.0)
-    error->all(FLERR, "Pair coeff sph/rock-damage: h must be > 0 (smoothing length, m), got {}", arg[5]);
+    error->all(FLERR, "Pair coeff sph/rock-damage: h must be > 0 (smoothing length, m), got {}",
+               arg[5]);
   double b1 = 1.0, b2 = 2.0, dp_one = -1.0;    // paper Tables 1-3: beta1 = 1, beta2 = 2
   int iarg = 6;
   while (iarg < narg) {
     if (iarg + 2 > narg)
       utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/rock-damage ") + arg[iarg], error);
     if (strcmp(arg[iarg], "beta1") && strcmp(arg[iarg], "beta2") && strcmp(arg[iarg], "dp"))
-      error->all(FLERR, "Pair coeff sph/rock-damage: unknown keyword '{}', expected beta1, beta2 or dp",
+      error->all(FLERR,
+                 "Pair coeff sph/rock-damage: unknown keyword '{}', expected beta1, beta2 or dp",
                  arg[iarg]);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (val < 0.0 || (strcmp(arg[iarg], "dp") == 0 && val == 0.0))
@@ -718,7 +729,8 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
       setflag[i][j] = 1;
       count++;
     }
-  if (count == 0) error->all(FLERR, "Pair coeff sph/rock-damage: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "Pair coeff sph/rock-damage: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -729,12 +741,14 @@ void PairSPHRockDamage::init_style()
   int flag, cols, ghost;
   s_index = atom->find_custom_ghost("S", flag, cols, ghost);
   if (s_index < 0 || flag != 1 || cols != 6)
-    error->all(FLERR, "Pair style sph/rock-damage requires the per-atom array 'S' of 6 columns: "
-                      "include lammps-inputs/cdsph_state.inc (d2_S 6)");
+    error->all(FLERR,
+               "Pair style sph/rock-damage requires the per-atom array 'S' of 6 columns: "
+               "include lammps-inputs/cdsph_state.inc (d2_S 6)");
   ds_index = atom->find_custom_ghost("dS", flag, cols, ghost);
   if (ds_index < 0 || flag != 1 || cols != 6)
-    error->all(FLERR, "Pair style sph/rock-damage requires the per-atom array 'dS' of 6 columns: "
-                      "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
+    error->all(FLERR,
+               "Pair style sph/rock-damage requires the per-atom array 'dS' of 6 columns: "
+               "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   neighbor->add_request(this);
 
   // Courant limit 0.25 h / c_p for the rock types in use
@@ -746,12 +760,12 @@ void PairSPHRockDamage::init_style()
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
   if (comm->me == 0 && dtmax > 0.0) {
-    utils::logmesg(lmp,
-                   "  sph/rock-damage: kernel {}, artificial stress eps {} n {} ({}), {} velocity "
-                   "gradient; {} strain; Courant limit 0.25 h/c_p = {:.6g} s\n",
-                   kernel_name(kernel), art_eps, art_n,
-                   art_form == ART_EXCESS ? "excess" : "monaghan", correct ? "corrected" : "standard",
-                   domain->dimension == 2 ? "plane" : "3D", dtmax);
+    utils::logmesg(
+        lmp,
+        "  sph/rock-damage: kernel {}, artificial stress eps {} n {} ({}), {} velocity "
+        "gradient; {} strain; Courant limit 0.25 h/c_p = {:.6g} s\n",
+        kernel_name(kernel), art_eps, art_n, art_form == ART_EXCESS ? "excess" : "monaghan",
+        correct ? "corrected" : "standard", domain->dimension == 2 ? "plane" : "3D", dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/rock-damage: timestep {} s exceeds the Courant limit "
@@ -898,6 +912,4 @@ void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
 }
 
 double PairSPHRockDamage::memory_usage()
-{
-  return (double) nmax * (NACC + 31.0) * sizeof(double) + (double) maxpairs * sizeof(RockPair);
-}
+{ return (double) nmax * (NACC + 31.0) * sizeof(double) + (double) maxpairs * sizeof(RockPair); }

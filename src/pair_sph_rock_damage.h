@@ -42,7 +42,7 @@ class PairSPHRockDamage : public Pair {
   double art_eps, art_n;    // Monaghan artificial stress: epsilon and exponent n
   enum { ART_MONAGHAN = 0, ART_EXCESS = 1 };
   int art_form;    // f^n (Monaghan 2000) or its excess over the initial spacing, max(f^n - 1, 0)
-  int correct;              // 1: kernel-gradient-corrected velocity gradient (default), 0: standard
+  int correct;     // 1: kernel-gradient-corrected velocity gradient (default), 0: standard
 
   // per type
   double *rho0, *K, *G, *cp, *E, *nu;

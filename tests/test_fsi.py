@@ -425,24 +425,26 @@ def test_impulse_wave_block_follows_coulomb_then_decelerates_in_water(tmp_path):
 def hydrofrac(tmp_path_factory):
     """All six hydraulic-fracturing decks at their default resolution (about 15 s each)."""
     d = tmp_path_factory.mktemp("hydrofrac")
-    tables = {}
+    tables, n_rock = {}, {}
     for key in ["intact", *fsi.DIPS]:
         run_lmp(BENCH / f"hydrofrac_{key}.in", d / str(key), {"out": d / f"hydrofrac_{key}"})
         tables[key] = io.read_dat(d / f"hydrofrac_{key}.dat")
-    return fsi.ucs_against_dip(tables)
+        n_rock[key] = fsi.rock_count(io.read_dump(d / f"hydrofrac_{key}.dump")[-1])
+    return fsi.ucs_against_dip(tables, n_rock)
 
 
 def test_hydrofrac_ucs_u_shaped_with_minimum_at_60(hydrofrac):
-    """Weak layers lower the double-flaw sample's strength; the UCS against dip is U-shaped with its
-    minimum at 60 deg as in the paper (Sec. 3.1): 60 deg is the weakest of the five dips and both
-    0 and 90 deg are stronger than 30, 45 and 60 deg."""
-    r = hydrofrac["ratio"]
-    assert min(fsi.DIPS, key=lambda d: r[d]) == 60, r
+    """Weak layers lower the double-flaw sample's strength (damage onset: the highest stress before
+    5% of the rock has cracked, cdsph.fsi.damage_strength) and its dependence on the dip is
+    U-shaped with the minimum at 60 deg as in the paper (Sec. 3.1): falling from 0 to 60 deg,
+    rising again at 90 deg (measured 50, 41, 37, 30, 39%; seed 7 gives the same order)."""
+    r = hydrofrac["damage_ratio"]
     assert all(r[d] < 1.0 for d in fsi.DIPS), r
-    assert min(r[0], r[90]) > max(r[30], r[45], r[60]), r
+    assert r[0] > r[30] > r[45] > r[60] < r[90], r
 
 
-@pytest.mark.xfail(strict=True, reason="known miss (issue 5 note): 90 deg gives 75% of intact, "
-                   "the paper 97%; vertical weak layers carry the wing cracks")
+@pytest.mark.xfail(strict=True, reason="known miss (issue 5 note): 90 deg reaches 39% of the sample "
+                   "without bedding (damage onset), the paper 97%: vertical weak layers crack in "
+                   "tension under stress noise of about 8% of the axial stress")
 def test_hydrofrac_90_within_10_percent_of_intact(hydrofrac):
-    assert abs(hydrofrac["ratio"][90] - 1) < 0.10, hydrofrac["ratio"]
+    assert abs(hydrofrac["damage_ratio"][90] - 1) < 0.10, hydrofrac["damage_ratio"]

@@ -160,17 +160,26 @@ def _drop(args) -> int:
 def _hydrofrac(args) -> int:
     from . import fsi
 
-    tables = {}
+    tables, n_rock, frames = {}, {}, {}
     for path in args.dat:
         stem = Path(path).stem.replace("hydrofrac_", "")
         key = "intact" if stem == "intact" else int(stem)
         tables[key] = io.read_dat(path)
-    res = fsi.ucs_against_dip(tables)
+        dump = Path(path).with_suffix(".dump")
+        if dump.exists():
+            frames[key] = io.read_dump(dump)[-1]
+            n_rock[key] = fsi.rock_count(frames[key])
+    res = fsi.ucs_against_dip(tables, n_rock if len(n_rock) == len(tables) else None)
     for k, v in res["strength"].items():
         paper = fsi.PAPER_UCS.get(k)
         ref = f"  paper {paper / 1e6:.2f} MPa ({paper / fsi.PAPER_UCS['intact']:.0%})" if paper else ""
-        print(f"{str(k):>7}: UCS {v.ucs / 1e6:6.2f} MPa = {res['ratio'][k]:5.1%} of intact at strain "
-              f"{v.strain_at_peak:.5f}, cracks {v.cracks_at_peak[0]} tensile {v.cracks_at_peak[1]} shear{ref}")
+        line = (f"{str(k):>7}: first peak {v.ucs / 1e6:6.2f} MPa = {res['ratio'][k]:5.1%} at strain "
+                f"{v.strain_at_peak:.5f}")
+        if "damage" in res:
+            d = res["damage"][k]
+            line += (f"; damage onset ({fsi.DAMAGE_FRACTION:.0%} cracked) {d.ucs / 1e6:6.2f} MPa = "
+                     f"{res['damage_ratio'][k]:5.1%}")
+        print(line + ref)
     if args.output:
         from . import plots
 
@@ -178,12 +187,7 @@ def _hydrofrac(args) -> int:
     if args.cracks:
         from . import plots
 
-        frames = {}
-        for path in args.dat:
-            dump = Path(path).with_suffix(".dump")
-            if dump.exists():
-                frames[Path(path).stem] = io.read_dump(dump)[-1]
-        print("wrote", plots.crack_pattern(frames, args.cracks))
+        print("wrote", plots.crack_pattern({f"hydrofrac_{k}": f for k, f in frames.items()}, args.cracks))
     return 0
 
 

@@ -16,20 +16,24 @@ PAPER_UCS = {"intact": 17.6e6, 60: 7.29e6, 90: 17.2e6}
 DIPS = (0, 30, 45, 60, 90)
 
 
-def first_peak(stress, drop: float = 0.2, floor: float = 0.3) -> int:
-    """Index of the first peak of a stress history: the running maximum until the stress first falls
-    below (1 - drop) of it, counted only once the running maximum exceeds ``floor`` of the global
-    maximum (skips the start-up ringing). After the collapse the rubble between the platens is
-    compacted through the contacts and the stress can rise again: that is not the strength."""
-    s = np.asarray(stress, float)
+def first_peak(strain, stress, window: float = 5.0e-4, floor: float = 0.3) -> int:
+    """Index of the failure peak of a stress history: the first point, once the stress exceeds
+    ``floor`` of its global maximum (past the start-up ringing), that the stress does not exceed
+    within the following ``window`` of strain (5e-4, a quarter of the double-flaw sample's peak
+    strain). That catches a peak followed by a drop and also the plateau a cracking cascade makes;
+    what comes after is the rubble between the platens compacting through the contacts, not the
+    strength."""
+    e, s = np.asarray(strain, float), np.asarray(stress, float)
     smax = float(s.max())
-    run, k = -np.inf, 0
-    for i, v in enumerate(s):
-        if v > run:
-            run, k = v, i
-        elif run > floor * smax and v < (1.0 - drop) * run:
+    for k in range(len(s)):
+        if s[k] < floor * smax:
+            continue
+        ahead = (e > e[k]) & (e <= e[k] + window)
+        if e[-1] < e[k] + window:
             break
-    return k
+        if not (s[ahead] > s[k]).any():
+            return k
+    return int(np.argmax(s))
 
 
 @dataclass
@@ -39,18 +43,49 @@ class Strength:
     cracks_at_peak: tuple   # tensile, shear
 
 
-def strength(tab: io.Table, drop: float = 0.2) -> Strength:
+def strength(tab: io.Table, window: float = 5.0e-4) -> Strength:
     s = np.asarray(tab["stress"])
-    k = first_peak(s, drop)
+    k = first_peak(tab["strain"], s, window)
     return Strength(float(s[k]), float(tab["strain"][k]),
                     (int(tab["cracks_tensile"][k]), int(tab["cracks_shear"][k])))
 
 
-def ucs_against_dip(tables: dict) -> dict:
-    """{key: Strength} and ratios to 'intact' for tables keyed by 'intact' and dips."""
+# damage-onset strength: the highest stress carried before this fraction of the rock particles
+# has cracked (the double-flaw sample without bedding peaks at 3.5% cracked)
+DAMAGE_FRACTION = 0.05
+
+
+def damage_strength(tab: io.Table, n_rock: int, frac: float = DAMAGE_FRACTION) -> Strength:
+    """Highest stress before ``frac`` of the ``n_rock`` rock particles have cracked. With contact,
+    broken particles on the square lattice keep carrying compression, and the layered samples
+    crack progressively without a clear drop: the first peak (``strength``) then lands on a
+    plateau or on the rubble's later rise; the damage onset is defined for every sample."""
+    s = np.asarray(tab["stress"])
+    c = np.asarray(tab["cracks_tensile"]) + np.asarray(tab["cracks_shear"])
+    idx = np.flatnonzero(c < frac * n_rock)
+    k = int(idx[np.argmax(s[idx])])
+    return Strength(float(s[k]), float(tab["strain"][k]),
+                    (int(tab["cracks_tensile"][k]), int(tab["cracks_shear"][k])))
+
+
+def rock_count(frame) -> int:
+    """Rock particles (phase 1 or 2) of a dump frame."""
+    return int((np.asarray(frame["i_phase"]) > 0).sum())
+
+
+def ucs_against_dip(tables: dict, n_rock: dict | None = None, frac: float = DAMAGE_FRACTION) -> dict:
+    """Strengths and ratios to 'intact' for tables keyed by 'intact' and dips: 'strength' the
+    first peak, and, when ``n_rock`` ({key: rock particles}) is given, 'damage' the damage-onset
+    strength with its ratios 'damage_ratio'."""
     out = {k: strength(t) for k, t in tables.items()}
     ref = out["intact"].ucs if "intact" in out else np.nan
-    return {"strength": out, "ratio": {k: v.ucs / ref for k, v in out.items()}}
+    res = {"strength": out, "ratio": {k: v.ucs / ref for k, v in out.items()}}
+    if n_rock:
+        dmg = {k: damage_strength(t, n_rock[k], frac) for k, t in tables.items()}
+        dref = dmg["intact"].ucs if "intact" in dmg else np.nan
+        res["damage"] = dmg
+        res["damage_ratio"] = {k: v.ucs / dref for k, v in dmg.items()}
+    return res
 
 
 # ------------------------------------------------------------------------------ impulse wave

@@ -176,17 +176,27 @@ def ucs_dip(result: dict, out: str | Path, paper: dict | None = None) -> Path:
     ratio = result["ratio"]
     dips = [d for d in fsi.DIPS if d in ratio]
     fig, (ax, axa) = plt.subplots(1, 2, figsize=(10, 4))
-    ax.plot(dips, [ratio[d] for d in dips], "o-", label="CDSPH for LAMMPS")
+    ax.plot(dips, [ratio[d] for d in dips], "o:", label="ours, first peak")
+    if "damage_ratio" in result:
+        dr = result["damage_ratio"]
+        ax.plot(dips, [dr[d] for d in dips], "o-", label=f"ours, damage onset ({fsi.DAMAGE_FRACTION:.0%} cracked)")
     pd = [d for d in dips if d in paper]
     ax.plot(pd, [paper[d] / paper["intact"] for d in pd], "ks", mfc="none", ms=9, label="paper (Sec. 3.1)")
     ax.axhline(1.0, color="0.5", lw=0.8)
     ax.set_xlabel("bedding dip (deg)")
     ax.set_ylabel("UCS / UCS(no bedding)")
+    ax.set_ylim(0, 1.1)
     ax.set_xticks(list(fsi.DIPS))
     ax.legend()
     st = result["strength"]
-    axa.bar([str(k) for k in st], [v.ucs / 1e6 for v in st.values()])
-    axa.set_ylabel("first-peak stress (MPa)")
+    keys = [str(k) for k in st]
+    xs = np.arange(len(keys))
+    axa.bar(xs - 0.2, [v.ucs / 1e6 for v in st.values()], 0.4, label="first peak")
+    if "damage" in result:
+        axa.bar(xs + 0.2, [v.ucs / 1e6 for v in result["damage"].values()], 0.4, label="damage onset")
+    axa.set_xticks(xs, keys)
+    axa.legend(fontsize=8)
+    axa.set_ylabel("strength (MPa)")
     axa.set_xlabel("sample")
     return _save(fig, out)
 
