@@ -38,6 +38,23 @@ set type 1 i_phase 1
 """
 
 
+# first lines of a 2D SI deck of SPH particles
+SPH_2D = "units si\ndimension 2\natom_style sph\nboundary f f p\natom_modify map array\nnewton on\n"
+
+
+def particle_state(state, types: dict) -> str:
+    """Deck lines after create_atoms: masses rho dx^2 (needs v_dx), IDs, neighbour settings (needs
+    v_h), the per-atom state of ``state`` (cdsph_state.inc) with, per type t, ``types[t]`` =
+    (phase, reference density) as i_phase, d_rho0 and rho."""
+    lines = [f"mass {t} $({rho}*v_dx^2)" for t, (_, rho) in types.items()]
+    lines += ["reset_atoms id sort yes", "neighbor $(0.5*v_h) bin",
+              "neigh_modify every 1 delay 0 check yes", f"include {state}"]
+    for t, (phase, rho) in types.items():
+        lines += [f"set type {t} i_phase {phase}", f"set type {t} d_rho0 {rho}",
+                  f"set type {t} sph/rho {rho}"]
+    return "\n".join(lines + ["set group all d_wfac 1.0"]) + "\n"
+
+
 def error_box(ntypes: int) -> str:
     """Preamble of the argument-error tests: a 2D SPH box with ``ntypes`` atom types."""
     return ("units si\ndimension 2\natom_style sph\nregion box block 0 1 0 1 -0.1 0.1\n"

@@ -9,7 +9,8 @@ import pytest
 
 from cdsph import contact, fsi, io
 
-from conftest import BENCH, ROOT, assert_lammps_error, error_box, run_lmp
+from conftest import (BENCH, ROCK_BLOCK_2D, ROOT, SPH_2D, assert_lammps_error, error_box,
+                      particle_state, run_lmp)
 
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 EXAMPLES = ROOT / "lammps-inputs" / "examples"
@@ -81,21 +82,8 @@ def test_eps_same_on_1_2_3_ranks(tmp_path):
         assert np.array_equal(f["id"], f1["id"]) and np.array_equal(f["type"], f1["type"])
 
 
-EPS_SMALL = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-region box block -0.2 0.2 -0.2 0.2 -0.5 0.5 units box
-create_box 2 box
-lattice sq 0.01 origin 0.5 0.5 0.0
-region blk block -0.1 0.1 -0.1 0.1 INF INF units box
-create_atoms 1 region blk
-mass * 0.25
-reset_atoms id sort yes
-include {state}
-set type 1 i_phase 1
+_BLOCK = ROCK_BLOCK_2D.replace("create_box 1 box", "create_box 2 box").replace("mass 1", "mass *")
+EPS_SMALL = _BLOCK.replace("{", "{{").replace("}", "}}").replace("{{state}}", "{state}") + """
 set type 1 d_rho0 2500
 set type 1 sph/rho 2500
 set group all d_wfac 1.0
@@ -119,7 +107,7 @@ def test_eps_water_pressure_delete_at_time_and_restart(tmp_path):
     p, t_act = 2.0e3, 1.05e-5
     deck = EPS_SMALL.format(state=STATE, p=p, t=t_act, restart=tmp_path / "a.restart")
     deck = deck.replace("run 20", "compute rh all property/atom rho\nrun 20")
-    deck += (f"write_dump all custom {tmp_path / 'a.dump'} id type x y c_rh i_phase modify sort id\n")
+    deck += f"write_dump all custom {tmp_path / 'a.dump'} id type x y c_rh i_phase modify sort id\n"
     run_lmp(None, tmp_path, stdin=deck)
     log = io.read_log(tmp_path / "log.lammps")
     step, atoms = log.thermo("Step"), log.thermo("Atoms")
@@ -152,19 +140,28 @@ BAD = error_box(2) + f"include {STATE}\n"
 
 
 @pytest.mark.parametrize("cmd,expected", [
-    ("fix e all cdsph/eps melt disc 0 0 1", "Fix cdsph/eps: unknown action 'melt', expected dp, type, water or delete"),
-    ("fix e all cdsph/eps dp", "Illegal fix cdsph/eps (action contour ...) command: missing argument"),
+    ("fix e all cdsph/eps melt disc 0 0 1",
+     "Fix cdsph/eps: unknown action 'melt', expected dp, type, water or delete"),
+    ("fix e all cdsph/eps dp",
+     "Illegal fix cdsph/eps (action contour ...) command: missing argument"),
     ("fix e all cdsph/eps dp square 0 0 1", "Fix cdsph/eps: unknown contour or keyword 'square'"),
-    ("fix e all cdsph/eps dp segment 0 0 1", "Illegal fix cdsph/eps segment (x1 y1 x2 y2) command: missing argument"),
+    ("fix e all cdsph/eps dp segment 0 0 1",
+     "Illegal fix cdsph/eps segment (x1 y1 x2 y2) command: missing argument"),
     ("fix e all cdsph/eps dp disc 0 0 -1", "Fix cdsph/eps disc: radius must be > 0, got -1"),
-    ("fix e all cdsph/eps dp polygon 2 0 0 1 1", "Fix cdsph/eps polygon: expected at least 3 points, got N = 2"),
+    ("fix e all cdsph/eps dp polygon 2 0 0 1 1",
+     "Fix cdsph/eps polygon: expected at least 3 points, got N = 2"),
     ("fix e all cdsph/eps dp layers 30 0.1 0.2 0 0",
      "Fix cdsph/eps layers: thickness must be > 0 and <= the spacing 0.1 (m), got 0.2"),
-    ("fix e all cdsph/eps dp segment 0 0 1 1 radius 0", "Fix cdsph/eps radius: expected a search radius > 0 (m), got 0"),
-    ("fix e all cdsph/eps type 5 disc 0 0 1", "Fix cdsph/eps type: atom type 5 is out of range 1-2"),
-    ("fix e all cdsph/eps water 2 -1 disc 0 0 1", "Fix cdsph/eps water: expected a pressure >= 0 (Pa), got -1"),
-    ("fix e all cdsph/eps dp disc 0 0 1 at soon", "Expected floating point parameter instead of 'soon'"),
-    ("fix e all cdsph/eps dp disc 0 0 1 region nowhere", "Fix cdsph/eps region: region ID 'nowhere' does not exist"),
+    ("fix e all cdsph/eps dp segment 0 0 1 1 radius 0",
+     "Fix cdsph/eps radius: expected a search radius > 0 (m), got 0"),
+    ("fix e all cdsph/eps type 5 disc 0 0 1",
+     "Fix cdsph/eps type: atom type 5 is out of range 1-2"),
+    ("fix e all cdsph/eps water 2 -1 disc 0 0 1",
+     "Fix cdsph/eps water: expected a pressure >= 0 (Pa), got -1"),
+    ("fix e all cdsph/eps dp disc 0 0 1 at soon",
+     "Expected floating point parameter instead of 'soon'"),
+    ("fix e all cdsph/eps dp disc 0 0 1 region nowhere",
+     "Fix cdsph/eps region: region ID 'nowhere' does not exist"),
     ("fix e all cdsph/eps dp radius 0.1", "Fix cdsph/eps: no contour given"),
     ("mass * 1\npair_style sph/rock-damage\npair_coeff * * 2500 1e7 0.25 0.01\n"
      "fix e all cdsph/eps water 2 100 disc 0 0 1\nrun 0",
@@ -190,13 +187,7 @@ def test_eps_warns_outside_and_empty(tmp_path):
 PLATE = """
 variable dx index 0.02
 variable t_end index 1.0
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-newton on
-variable H equal 0.5
+{pre}variable H equal 0.5
 variable W equal 0.5
 variable g equal 9.81
 variable c0 equal 30.0
@@ -217,22 +208,7 @@ create_atoms 2 region plate
 create_atoms 3 region walls
 group water type 1
 group rock type 2
-mass 1 $(1000*v_dx^2)
-mass 2 $(2500*v_dx^2)
-mass 3 $(1000*v_dx^2)
-reset_atoms id sort yes
-neighbor $(0.5*v_h) bin
-neigh_modify every 1 delay 0 check yes
-include {state}
-set type 1 i_phase 0
-set type 2 i_phase 1
-set type 3 i_phase 3
-set type 1 d_rho0 1000
-set type 3 d_rho0 1000
-set type 2 d_rho0 2500
-set type 2 sph/rho 2500
-set group all d_wfac 1.0
-variable k equal 1000*${{g}}/${{B}}
+{particles}variable k equal 1000*${{g}}/${{B}}
 variable rhoh atom 1000*(1+6*${{k}}*(${{H}}-y)*(y<${{H}})/7)^(1/6)
 set group water sph/rho v_rhoh
 set type 3 sph/rho v_rhoh
@@ -253,13 +229,18 @@ run $(round(v_t_end/v_dt))
 """
 
 
+def _plate():
+    return PLATE.format(pre=SPH_2D, particles=particle_state(
+        STATE, {1: (0, 1000), 2: (1, 2500), 3: (3, 1000)}))
+
+
 def test_water_column_loads_rock_plate_with_rho_g_h(tmp_path):
     """A 0.5 m water column in a tank whose floor is a plate of intact rock particles (held):
     the vertical force the water puts on the rock (Eqs. 16-17, through fix setforce's total)
     per unit width is rho g H (the column's weight per width, 4905 Pa) within 2% on average over
-    0.3-1 s, the issue's bound (measured: 0.3%); single samples ring by the column's acoustic
-    oscillation, within 3% (measured 2.3%)."""
-    run_lmp(None, tmp_path, stdin=PLATE.format(state=STATE))
+    0.3-1 s, the issue's bound (measured: +0.08%); single samples ring by the column's acoustic
+    oscillation, within 3% (measured 1.7%)."""
+    run_lmp(None, tmp_path, stdin=_plate())
     log = io.read_log(tmp_path / "log.lammps")
     t, r = log.thermo("Time"), log.thermo("v_ratio")
     late = t >= 0.3
@@ -273,20 +254,14 @@ def test_coupling_same_on_1_2_3_ranks(tmp_path):
     (1e-9 relative bound: round-off growing over 1200 steps; measured about 1e-13)."""
     vals = []
     for n in (1, 2, 3):
-        run_lmp(None, tmp_path / f"np{n}", stdin=PLATE.format(state=STATE), np=n,
+        run_lmp(None, tmp_path / f"np{n}", stdin=_plate(), np=n,
                 vars={"t_end": 0.2})
         vals.append(io.read_log(tmp_path / f"np{n}" / "log.lammps").thermo("v_load")[-1])
     assert max(abs(v / vals[0] - 1) for v in vals) < 1e-9, vals
 
 
 MOMENTUM = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-newton on
-variable dx equal 0.01
+{pre}variable dx equal 0.01
 variable h equal 2*${{dx}}
 region box block -0.5 0.5 -0.5 0.5 -0.5 0.5 units box
 create_box 3 box
@@ -297,22 +272,7 @@ region dp block 0.0 0.1 0.0 0.2 INF INF units box
 create_atoms 1 region wat
 create_atoms 2 region rk
 create_atoms 3 region dp
-mass 1 $(1000*v_dx^2)
-mass 2 $(2500*v_dx^2)
-mass 3 $(2500*v_dx^2)
-reset_atoms id sort yes
-neighbor $(0.5*v_h) bin
-neigh_modify every 1 delay 0 check yes
-include {state}
-set type 1 i_phase 0
-set type 2 i_phase 1
-set type 3 i_phase 2
-set type 1 d_rho0 1000
-set type 1 sph/rho 1000
-set type 2*3 d_rho0 2500
-set type 2*3 sph/rho 2500
-set group all d_wfac 1.0
-group water type 1
+{particles}group water type 1
 group rock type 2
 group dps type 3
 velocity water set 3.0 0.5 0 units box
@@ -337,21 +297,72 @@ def test_water_rock_and_dp_coupling_conserve_momentum(tmp_path, dp):
     """A water slug (3 m/s) hits a free IP block and a free DP block: every coupling force is
     paired, so the total momentum (78, 13 kg m/s per m) stays to round-off (1e-12 relative, 3000
     steps of sums of about 1e3 terms of 1e-1), while both blocks take a real share of it."""
-    run_lmp(None, tmp_path, stdin=MOMENTUM.format(state=STATE, dp=dp))
+    run_lmp(None, tmp_path, stdin=MOMENTUM.format(pre=SPH_2D, dp=dp, particles=particle_state(
+        STATE, {1: (0, 1000), 2: (1, 2500), 3: (2, 2500)})))
     log = io.read_log(tmp_path / "log.lammps")
     px, py = log.thermo("v_px"), log.thermo("v_py")
     assert np.abs(px / px[0] - 1).max() < 1e-12 and np.abs(py / py[0] - 1).max() < 1e-12
     assert log.thermo("v_pr")[-1] > 0.05 * px[0] and log.thermo("v_pd")[-1] > 0.05 * px[0]
 
 
-DPBOX = """
+MOMENTUM_3D = """
 units si
-dimension 2
+dimension 3
 atom_style sph
-boundary f f p
+boundary f f f
 atom_modify map array
 newton on
-variable dx equal 0.01
+variable dx equal 0.02
+variable h equal 2*${{dx}}
+region box block -0.5 0.5 -0.5 0.5 -0.5 0.5 units box
+create_box 2 box
+lattice sc ${{dx}} origin 0.5 0.5 0.5
+region wat block -0.16 -0.04 -0.06 0.06 -0.06 0.06 units box
+region rk block 0.0 0.12 -0.1 0.1 -0.1 0.1 units box
+create_atoms 1 region wat
+create_atoms 2 region rk
+mass 1 $(1000*v_dx^3)
+mass 2 $(2500*v_dx^3)
+reset_atoms id sort yes
+neighbor $(0.5*v_h) bin
+neigh_modify every 1 delay 0 check yes
+include {state}
+set type 1 i_phase 0
+set type 2 i_phase 1
+set type 1 d_rho0 1000
+set type 2 d_rho0 2500
+set type 1 sph/rho 1000
+set type 2 sph/rho 2500
+set group all d_wfac 1.0
+group water type 1
+group rock type 2
+velocity water set 3.0 0.0 0 units box
+pair_style hybrid/overlay sph/rock-damage sph/fluid-lj kernel wendland
+pair_coeff * * sph/rock-damage 2500 1.0e8 0.25 $(1.2*v_dx) dp ${{dx}}
+pair_coeff * * sph/fluid-lj 1000 40 ${{h}}
+fix integrate all cdsph/integrate
+variable px equal mass(all)*vcm(all,x)
+variable pr equal mass(rock)*vcm(rock,x)
+thermo_style custom step v_px v_pr
+thermo_modify format float %.17g
+thermo 500
+timestep 2e-5
+run 2000
+"""
+
+
+def test_3d_water_rock_coupling_conserves_momentum(tmp_path):
+    """The same coupling in 3D (a 6 x 6 x 6 water slug at 3 m/s on a free IP block): total momentum
+    kept to 1e-12 relative (seen: 7e-16), the block takes 60% of it in 0.04 s."""
+    run_lmp(None, tmp_path, stdin=MOMENTUM_3D.format(state=STATE))
+    log = io.read_log(tmp_path / "log.lammps")
+    px = log.thermo("v_px")
+    assert np.abs(px / px[0] - 1).max() < 1e-12
+    assert log.thermo("v_pr")[-1] > 0.3 * px[0]
+
+
+DPBOX = """
+{pre}variable dx equal 0.01
 variable h equal 2*${{dx}}
 variable c0 equal 20
 region box block -0.1 0.4 -0.1 0.6 -0.5 0.5 units box
@@ -363,21 +374,8 @@ region inner block 0 0.3 0 INF INF INF units box side out
 region walls intersect 2 outer inner
 create_atoms 1 region wat
 create_atoms 2 region walls
-mass 1 $(1000*v_dx^2)
-mass 2 $(2500*v_dx^2)
-reset_atoms id sort yes
-group water type 1
+{particles}group water type 1
 group dps type 2
-neighbor $(0.5*v_h) bin
-neigh_modify every 1 delay 0 check yes
-include {state}
-set type 1 i_phase 0
-set type 2 i_phase 2
-set type 1 d_rho0 1000
-set type 2 d_rho0 2500
-set type 1 sph/rho 1000
-set type 2 sph/rho 2500
-set group all d_wfac 1.0
 pair_style sph/fluid-lj kernel wendland
 pair_coeff * * 1000 ${{c0}} ${{h}}
 fix gravity water gravity 9.81 vector 0 -1 0
@@ -397,7 +395,8 @@ def test_water_in_dp_walled_box_does_not_leak(tmp_path):
     """Water 0.3 m deep in a box of two layers of DPs (held), coupled by the paper's Eq. 18
     repulsion only: after 1 s no water particle is outside the box and the lowest one stays above
     the floor's inner face (the repulsion range r0 = dx holds the 2.9 kPa at the bottom)."""
-    run_lmp(None, tmp_path, stdin=DPBOX.format(state=STATE))
+    particles = particle_state(STATE, {1: (0, 1000), 2: (2, 2500)})
+    run_lmp(None, tmp_path, stdin=DPBOX.format(pre=SPH_2D, particles=particles))
     log = io.read_log(tmp_path / "log.lammps")
     assert log.thermo("c_nout").max() == 0
     assert log.thermo("c_ymin").min() > 0.0
@@ -443,7 +442,8 @@ def test_hydrofrac_ucs_u_shaped_with_minimum_at_60(hydrofrac):
     assert r[0] > r[30] > r[45] > r[60] < r[90], r
 
 
-@pytest.mark.xfail(strict=True, reason="known miss (issue 5 note): 90 deg reaches 39% of the sample "
+@pytest.mark.xfail(strict=True, reason="known miss (issue 5 note): 90 deg reaches 39% of the "
+                   "sample "
                    "without bedding (damage onset), the paper 97%: vertical weak layers crack in "
                    "tension under stress noise of about 8% of the axial stress")
 def test_hydrofrac_90_within_10_percent_of_intact(hydrofrac):
