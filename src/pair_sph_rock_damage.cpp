@@ -731,6 +731,13 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
     }
   if (count == 0)
     error->all(FLERR, "Pair coeff sph/rock-damage: no type pair in {} {}", arg[0], arg[1]);
+  // the artificial stress normalises by W(dp): with dp = h instead of the spacing it is far too
+  // strong for h > dx (seen: a water jet on a rock block blew up with h = 1.2 dx and no dp)
+  if (dp_one < 0.0 && art_eps > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair coeff sph/rock-damage {} {}: no 'dp' (initial particle spacing) given, the "
+                   "artificial stress uses dp = h = {}; give 'dp' the spacing",
+                   arg[0], arg[1], h_one);
 }
 
 /* ---------------------------------------------------------------------- */
