@@ -12,7 +12,7 @@ import pytest
 
 from cdsph import contact, io
 
-from conftest import BENCH, ROOT, assert_lammps_error, error_box, run_lmp
+from conftest import BENCH, ROOT, SPH_2D, assert_lammps_error, error_box, run_lmp
 
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 
@@ -76,14 +76,7 @@ def test_block_drop_creates_no_energy(tmp_path):
     assert 0.5 < r.apex / r.drop < 1.0, r
 
 
-COLLIDE = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-newton on
-region box block -0.3 0.3 -0.3 0.3 -0.5 0.5 units box
+COLLIDE = SPH_2D + """region box block -0.3 0.3 -0.3 0.3 -0.5 0.5 units box
 create_box 2 box
 lattice sq 0.01 origin 0.5 0.5 0.0
 region a block -0.12 -0.02 -0.05 0.05 INF INF units box

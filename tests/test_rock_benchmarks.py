@@ -9,7 +9,7 @@ import pytest
 
 from cdsph import io, rock
 
-from conftest import BENCH, ROCK_BLOCK_2D, ROOT, run_lmp
+from conftest import BENCH, ROCK_BLOCK_2D, ROOT, SPH_2D, run_lmp
 
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
 
@@ -82,14 +82,7 @@ def test_plate_stays_bounded(plate):
 
 # ---------------------------------------------------------------------------- servo loading
 
-SERVO = """
-units si
-dimension 2
-atom_style sph
-boundary f f p
-atom_modify map array
-newton on
-variable dx equal 0.002
+SERVO = SPH_2D + """variable dx equal 0.002
 variable W equal 0.04
 variable h equal 1.2*${{dx}}
 variable pt equal 3*${{dx}}
