@@ -180,6 +180,23 @@ namespace CDSPH {
     return B * (t2 * t2 * t2 * t - 1.0);
   }
 
+  // inverse of the Tait equation: the density at pressure P
+  inline double tait_density(double p, double rho0, double B)
+  {
+    return rho0 * pow(1.0 + p / B, 1.0 / 7.0);
+  }
+
+  // index of an optional per-atom custom vector (ncols 0) or array (ncols > 0) of fix
+  // property/atom, or -1 when it is missing, of another kind or size, or (need_ghost) not on ghosts
+  inline int find_custom_optional(Atom *atom, const char *name, int want_int, int ncols,
+                                  int need_ghost)
+  {
+    int flag, cols, ghost;
+    const int idx = atom->find_custom_ghost(name, flag, cols, ghost);
+    if (idx < 0 || flag != (want_int ? 0 : 1) || cols != ncols || (need_ghost && !ghost)) return -1;
+    return idx;
+  }
+
   // look up a per-atom custom vector made by fix property/atom; error naming who needs it
   inline int find_custom_or_die(Atom *atom, Error *error, const char *name, int want_int,
                                 const std::string &who, int need_ghost)

@@ -282,14 +282,10 @@ int FixCDSPHEPS::setmask()
 void FixCDSPHEPS::init()
 {
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/eps", 1);
-  int flag, cols;
-  crack_index = atom->find_custom("crack", flag, cols);
-  rho0_index = atom->find_custom("rho0", flag, cols);
-  if (rho0_index >= 0 && (flag != 1 || cols != 0)) rho0_index = -1;
-  s_index = atom->find_custom("S", flag, cols);
-  if (s_index >= 0 && (flag != 1 || cols != 6)) s_index = -1;
-  ds_index = atom->find_custom("dS", flag, cols);
-  if (ds_index >= 0 && (flag != 1 || cols != 6)) ds_index = -1;
+  crack_index = find_custom_optional(atom, "crack", 1, 0, 0);
+  rho0_index = find_custom_optional(atom, "rho0", 0, 0, 0);
+  s_index = find_custom_optional(atom, "S", 0, 6, 0);
+  ds_index = find_custom_optional(atom, "dS", 0, 6, 0);
   if (iregion_flag) {
     region = domain->get_region_by_id(idregion);
     if (!region) error->all(FLERR, "Fix cdsph/eps region: region ID '{}' does not exist", idregion);
@@ -326,7 +322,7 @@ void FixCDSPHEPS::init()
                  "style sph/fluid-lj",
                  newtype);
     const double B = cc[newtype] * cc[newtype] * r0[newtype] / 7.0;
-    water_rho = r0[newtype] * pow(1.0 + pressure / B, 1.0 / 7.0);
+    water_rho = tait_density(pressure, r0[newtype], B);
   }
 }
 

@@ -365,7 +365,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
       wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
     if (p < 0.0) p = 0.0;    // solids push, never pull
     pres[i] = p;
-    pk[i].rho = (p > 0.0) ? rho0[t] * pow(1.0 + p / B[t], 1.0 / 7.0) : rho0[t];
+    pk[i].rho = (p > 0.0) ? tait_density(p, rho0[t], B[t]) : rho0[t];
     if (phase[i] == BOUNDARY) rho[i] = pk[i].rho;    // for output; walls are not integrated
   }
   commflag = COMM_WALLSTATE;
@@ -856,11 +856,7 @@ void PairSPHFluidLJ::init_style()
 {
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
   // rock's own reference density for its volume in the coupling terms (optional; needs ghosts)
-  {
-    int flag, cols, ghost;
-    rho0_index = atom->find_custom_ghost("rho0", flag, cols, ghost);
-    if (rho0_index >= 0 && (flag != 1 || cols != 0 || !ghost)) rho0_index = -1;
-  }
+  rho0_index = find_custom_optional(atom, "rho0", 0, 0, 1);
   uniform_type = -1;       // decided at the first compute, after init_one
   wall_list_build = -1;    // Neighbor::init() restarts its build count at every run
   if (!force->newton_pair && comm->me == 0)

@@ -445,6 +445,6 @@ def test_hydrofrac_ucs_u_shaped_with_minimum_at_60(hydrofrac):
 @pytest.mark.xfail(strict=True, reason="known miss (issue 5 note): 90 deg reaches 39% of the "
                    "sample "
                    "without bedding (damage onset), the paper 97%: vertical weak layers crack in "
-                   "tension under stress noise of about 8% of the axial stress")
+                   "tension under stress noise of about 7% of the axial stress")
 def test_hydrofrac_90_within_10_percent_of_intact(hydrofrac):
     assert abs(hydrofrac["damage_ratio"][90] - 1) < 0.10, hydrofrac["damage_ratio"]

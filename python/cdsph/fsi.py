@@ -110,15 +110,16 @@ def flume(tab: io.Table, s_front: float, angle_deg: float = 60.0, mu: float = 0.
     a = contact.coulomb_acceleration(angle_deg, mu)
     t_entry = float(np.sqrt(2.0 * s_front / a))
     t, v = np.asarray(tab["time"]), np.asarray(tab["v_block"])
-    on = (t >= t_min) & (t <= 0.9 * t_entry)
-    rel = np.abs(v[on] - a * t[on]) / (a * t[on])
-    fit = float(np.polyfit(t[on], v[on], 1)[0])
+    on = t <= 0.9 * t_entry    # on the plate, clear of the water
+    plate = contact.slide({k: np.asarray(tab[k])[on] for k in ("time", "s_block", "v_block")},
+                          angle_deg, mu, t_min=t_min)
     ve = float(np.interp(t_entry, t, v))
     after = (t >= t_entry) & (t <= t_entry + 0.05)
     dec = float(np.polyfit(t[after], v[after], 1)[0]) if after.sum() > 2 else np.nan
     th, tx = np.asarray(tab["tongue_height"]), np.asarray(tab["tongue_x"])
     k = int(np.argmax(th))
-    return Flume(t_entry, float(rel.max()), fit, a, ve, dec, float(th[k]), float(tx[k]), float(t[k]))
+    return Flume(t_entry, plate.max_rel_error, plate.acceleration, a, ve, dec, float(th[k]),
+                 float(tx[k]), float(t[k]))
 
 
 # ------------------------------------------------------------------------------ EPS geometry
