@@ -1,23 +1,26 @@
 #!/usr/bin/env bash
-# The main job: until the tunnel decks exist, the dam break at its default resolution under
-# mpirun on all cores, ours and the stock twin, with plots and a summary in out/dam_break/.
-#   bash scripts/run_main.sh [NPROCS]
+# The main job: the QYS karst tunnel with the cave under the floor and bedding at 60 deg
+# (lammps-inputs/qys/qys_bottom_60.in) at its default resolution, under mpirun on all cores, then
+# its report (stages I-IV, turning points TP1/PP/TP2, figures) in out/qys_bottom_60/.
+#   bash scripts/run_main.sh [NPROCS] [extra lmp -var NAME VALUE pairs, e.g. dx 0.7]
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 np=${1:-$(nproc)}
-out="$top/out/dam_break"
+shift || true
+vars=()
+while [ $# -ge 2 ]; do vars+=(-var "$1" "$2"); shift 2; done
+name=qys_bottom_60
+out="$top/out/$name"
 mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-cd "$top/lammps-inputs/benchmarks"
-for deck in dam_break dam_break_stock; do
-  echo "[main] mpirun -np $np lmp -in $deck.in"
-  mpirun --oversubscribe -np "$np" "$top/build/lmp" -in "$deck.in" -var out "$out/$deck" \
-    -var dumpevery 1000 -log "$out/log.$deck" -screen none
-done
-"$top/.venv/bin/cdsph" dam-break "$out/dam_break.dat" --stock "$out/dam_break_stock.dat" \
-  -o "$out/dam_break_front.png" \
-  --final-dump "$out/dam_break.final.dump" "$out/dam_break_stock.final.dump" | tee "$out/summary.txt"
-for deck in dam_break dam_break_stock; do
-  "$top/.venv/bin/cdsph" log "$out/log.$deck" | tee -a "$out/summary.txt"
-done
-echo "[main] results in $out"
+cd "$top/lammps-inputs/qys"
+echo "[main] mpirun -np $np lmp -in $name.in ${vars[*]:-} (log: $out/log.lammps)"
+t0=$(date +%s)
+mpirun --oversubscribe -np "$np" "$top/build/lmp" -in "$name.in" -var out "$out/$name" \
+  "${vars[@]}" -log "$out/log.lammps" -screen none
+t1=$(date +%s)
+grep "QYS in-situ stress balanced" "$out/log.lammps" || true
+"$top/.venv/bin/cdsph" qys "$out/$name.dat" -o "$out" \
+  --command "mpirun -np $np lmp -in $name.in ${vars[*]:-}" --wall $((t1 - t0))
+"$top/.venv/bin/cdsph" log "$out/log.lammps"
+echo "[main] $name: $((t1 - t0)) s of LAMMPS on $np rank(s); report in $out/report.md"

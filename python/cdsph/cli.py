@@ -223,6 +223,22 @@ def _eps_plot(args) -> int:
     return 0
 
 
+def _qys(args) -> int:
+    from . import qys
+
+    path = qys.report(args.dat, args.outdir, plots=not args.no_plots, command=args.command,
+                      wall=args.wall)
+    for r in qys.rank([qys.analyse(d) for d in args.dat]):
+        s = r.stages
+        print(f"{r.name}: stage {'I II III IV'.split()[s.stage - 1]}"
+              + (f", overall inrush from {s.t_IV:.3f} s" if s.t_IV is not None else
+                 ", no turn to overall inrush")
+              + f"; PP {s.v_PP:.2f} m/s at {s.t_PP:.3f} s; max displacement {r.disp_max:.3f} m; "
+              f"cracks {r.cracks_tensile} tensile, {r.cracks_shear} shear")
+    print("wrote", path)
+    return 0
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="cdsph", description="CDSPH for LAMMPS post-processing")
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -277,6 +293,13 @@ def main(argv=None) -> int:
     ep.add_argument("dump")
     ep.add_argument("-o", "--output", required=True)
     ep.set_defaults(func=_eps_plot)
+    q = sub.add_parser("qys", help="QYS tunnel report: stages, turning points, risk, figures")
+    q.add_argument("dat", nargs="+", help="qys_<side>_<dip>.dat (the .dump beside it for pictures)")
+    q.add_argument("-o", "--outdir", default="qys_report")
+    q.add_argument("--no-plots", action="store_true")
+    q.add_argument("--command", help="command that made the runs (written into the report)")
+    q.add_argument("--wall", type=float, help="its wall time (s)")
+    q.set_defaults(func=_qys)
     c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
     c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
     c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")

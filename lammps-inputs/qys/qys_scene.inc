@@ -1,0 +1,255 @@
+# Common body of the 20 QYS karst-tunnel scenarios of the paper's Sec. 4 (Table 3, Figs. 7-16).
+# Each qys_<side>_<dip>.in sets `side` (roof, bottom, left, right) and `dip` (deg) and includes this.
+#   mpirun -np N lmp -in qys_bottom_60.in [-var dx 1.0] [-var t_end 2.0] [-var out qys_bottom_60]
+#        [-var t_dump 0.25] [-var seed 20151]
+# Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v",
+# <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
+# and <out>.dump (id type x y vx vy i_phase i_crack every t_dump s of the excavation phase).
+#
+# Scene (docs/qys.md; every number below is an index variable that -var overrides):
+# - 2D plane strain, 70 x 70 m of rock, particles on a square lattice of spacing dx.
+# - Tunnel: horseshoe 10 m wide and 9 m high, a 10 x 4 m rectangle under a semicircular arch of
+#   radius 5 m; floor at y = 30.5 m, crown at 39.5 m, centred at x = 35 m (the domain centre).
+# - Cave: a disc of radius 6 m full of water at 0.12 MPa, its wall 2 m from the tunnel on the named
+#   side: centre (35, 47.5) roof, (35, 22.5) bottom, (22, 35) left, (48, 35) right.
+# - Measuring point: the middle of the 2 m of water-resistant rock between cave and tunnel, on
+#   the line of their centres: (35, 40.5), (35, 29.5), (29, 35), (41, 35). Its stress (compression
+#   positive) is the mean over the intact rock particles (IPs) within r_probe = 1 m of it, 0 once
+#   none is left (a DP's stress is frozen when it cracks: it carries load by contact only); the
+#   displacement is the mean over the particles that were there at t = 0 (IPs and DPs).
+# - Bedding: bands of thickness 1 m every 5 m (interlayer 4 m: the paper's "3-5 times the bedding
+#   thickness"; spacing the same for every dip) at angle `dip` from +x through the domain centre
+#   (offset by dx/4).
+# - Materials, Table 3: matrix rho 2500, E 12 GPa, nu 0.25, phi 30, friction tan 30; bedding E 4 GPa,
+#   nu 0.35, phi 25, friction tan 25; water rho 1000. Strengths: Table 3's c and sigma_t (matrix
+#   50 and 30 MPa, bedding 30 and 20 MPa) times 0.107329, the factor by which the calibrated UCS
+#   sample of Sec. 3.1 (ucs_intact.in) maps the paper's printed strengths onto this particle
+#   model (the hydraulic-fracturing decks use the same factor). With the printed values no particle
+#   fails: the largest stress around the openings under 10/5 MPa is about 25 MPa, against a
+#   matrix UCS of 173 MPa. Weibull heterogeneity m = 20 as in Sec. 3.1.
+# - DP contact: k_n = k_s = E/4 per metre of depth for each material. Table 3's 9.6 and 3.2 MPa/m
+#   (the ratio of the two moduli) would let two DPs under 10 MPa overlap by a metre.
+# - Water: sph/fluid-lj, c0 250 m/s (ten times the paper's largest water speed, 23.5 m/s),
+#   h = 1.5 dx (Table 3: water h 0.3 m at dx 0.2 m), rock h = 1.2 dx (as every rock deck here).
+# - Gravity 9.81 m/s2 on everything (the roof blocks fall; the cave water has its weight).
+# - Boundaries: four faces of three rows of rock particles, rollers (tangential motion free). Bottom
+#   and left are held; top and right are servo-driven to 10 MPa and 5 MPa (fix cdsph/load servo)
+#   and stop for good once balanced, after which all four faces are fixed.
+# Order (why: docs/qys.md): (1) in-situ stress with the cave full of water, fracture switched off
+#   (infinite strength) and a viscous drag that takes the servo's stress waves out, until both
+#   servos have stopped; (2) drag off, strengths on, time reset to 0; (3) the tunnel is excavated
+#   (fix cdsph/eps delete) at t = 0 and the run goes on to t_end.
+# Time step: 0.25 h / c_p of the matrix (2400 m/s), or the DP contact limit if smaller. The paper's
+#   5e-5 s at dx 0.2 m is a Courant number of 0.6 (paper-notes.md): not copied.
+units           si
+dimension       2
+atom_style      sph
+boundary        f f p
+atom_modify     map array
+newton          on
+
+variable        dx index 1.0
+variable        t_end index 2.0
+variable        out index qys_${side}_${dip}
+variable        t_dump index 0.25
+variable        seed index 20151
+variable        m_weibull index 20
+variable        kernel index cubic
+variable        hfac index 1.2
+variable        hfac_w index 1.5
+variable        L equal 70.0
+# Table 3 (strength factor 0.107329: see the header)
+variable        sfac index 0.107329
+variable        rho_r index 2500.0
+variable        E1 index 12.0e9
+variable        nu1 index 0.25
+variable        c1 equal 50.0e6*${sfac}
+variable        sigt1 equal 30.0e6*${sfac}
+variable        phi1 index 30.0
+variable        E2 index 4.0e9
+variable        nu2 index 0.35
+variable        c2 equal 30.0e6*${sfac}
+variable        sigt2 equal 20.0e6*${sfac}
+variable        phi2 index 25.0
+variable        mu1 equal tan(30.0*PI/180)
+variable        mu2 equal tan(25.0*PI/180)
+variable        kfac index 0.25
+variable        c0w index 250.0
+variable        p_cave index 0.12e6
+variable        sv index 10.0e6                   # vertical in-situ stress (top servo)
+variable        sh index 5.0e6                    # lateral in-situ stress (right servo)
+variable        spacing index 5.0
+variable        thick index 1.0
+variable        r_probe index 1.0
+variable        R_cave index 6.0
+variable        gap index 2.0
+variable        t_balance index 1.0               # longest in-situ phase (s); ends when balanced
+variable        dt_out index 2.0e-3               # monitor interval (s)
+
+# geometry
+variable        xt equal 0.5*${L}                 # tunnel axis
+variable        yf equal 30.5                     # floor
+variable        ys equal ${yf}+4.0                # springline
+variable        yk equal ${ys}+5.0                # crown
+if "${side} == roof" then &
+  "variable xcv equal ${xt}" "variable ycv equal ${yk}+${gap}+${R_cave}" &
+  "variable xp equal ${xt}" "variable yp equal ${yk}+0.5*${gap}" &
+elif "${side} == bottom" &
+  "variable xcv equal ${xt}" "variable ycv equal ${yf}-${gap}-${R_cave}" &
+  "variable xp equal ${xt}" "variable yp equal ${yf}-0.5*${gap}" &
+elif "${side} == left" &
+  "variable xcv equal ${xt}-5.0-${gap}-${R_cave}" "variable ycv equal ${ys}+0.5" &
+  "variable xp equal ${xt}-5.0-0.5*${gap}" "variable yp equal ${ys}+0.5" &
+elif "${side} == right" &
+  "variable xcv equal ${xt}+5.0+${gap}+${R_cave}" "variable ycv equal ${ys}+0.5" &
+  "variable xp equal ${xt}+5.0+0.5*${gap}" "variable yp equal ${ys}+0.5" &
+else "print 'QYS deck: side must be roof, bottom, left or right, got ${side}'" "quit 1"
+if "${dip} < 0 || ${dip} > 90" then "print 'QYS deck: dip must be in [0, 90] deg, got ${dip}'" "quit 1"
+
+variable        h equal ${hfac}*${dx}
+variable        hw equal ${hfac_w}*${dx}
+variable        m equal ${rho_r}*${dx}^2
+variable        pt equal 3*${dx}                  # boundary thickness
+variable        K1 equal ${E1}/(3*(1-2*${nu1}))
+variable        K2 equal ${E2}/(3*(1-2*${nu2}))
+variable        cp equal sqrt((${K1}+4/3*${E1}/(2*(1+${nu1})))/${rho_r})
+variable        dt0 equal 0.25*${h}/${cp}
+variable        kn1 equal ${kfac}*${E1}
+variable        kn2 equal ${kfac}*${E2}
+variable        dtk equal 0.2*sqrt(0.5*${m}/${kn1})
+variable        dt equal ternary(${dtk}<${dt0},${dtk},${dt0})
+variable        nsteps equal round(${t_end}/${dt})
+
+region          box block -5 75 -5 75 -0.5 0.5 units box
+create_box      3 box
+lattice         sq ${dx} origin 0.5 0.5 0.0
+region          all block -${pt} $(v_L+v_pt) -${pt} $(v_L+v_pt) INF INF units box
+create_atoms    1 region all
+region          c1 block INF 0 INF 0 INF INF units box
+region          c2 block ${L} INF INF 0 INF INF units box
+region          c3 block INF 0 ${L} INF INF INF units box
+region          c4 block ${L} INF ${L} INF INF INF units box
+region          corner union 4 c1 c2 c3 c4 units box
+group           corner region corner
+delete_atoms    group corner
+mass            1*2 ${m}
+mass            3 $(1000.0*v_dx^2)
+reset_atoms     id sort yes
+region          bot block 0 ${L} INF 0 INF INF units box
+region          top block 0 ${L} ${L} INF INF INF units box
+region          lft block INF 0 0 ${L} INF INF units box
+region          rgt block ${L} INF 0 ${L} INF INF units box
+group           bot region bot
+group           top region top
+group           lft region lft
+group           rgt region rgt
+group           faces union bot top lft rgt
+group           rock subtract all faces
+neighbor        $(0.3*v_hw) bin
+neigh_modify    every 1 delay 0 check yes
+
+include         ../cdsph_state.inc
+set             group all i_phase 1
+set             group all sph/rho ${rho_r}
+set             group all d_rho0 ${rho_r}
+set             group all d_wfac 1.0
+
+# bedding, then the cave (the water overwrites bedding particles inside it)
+# (reference point a quarter spacing off the domain centre, so that no band edge falls on a
+# lattice row: with edges on rows, a 1 m band at dx = 1 m takes two rows instead of one)
+fix             bedding rock cdsph/eps type 2 layers ${dip} ${spacing} ${thick} &
+                $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)
+fix             cave rock cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}
+
+pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
+                sph/dp-contact sph/fluid-lj kernel cubic delta 0.1
+pair_coeff      * * sph/rock-damage ${rho_r} ${E1} ${nu1} ${h} beta1 1 beta2 2 dp ${dx}
+pair_coeff      2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 dp ${dx}
+pair_coeff      * * sph/dp-contact ${kn1} ${kn1} ${mu1} ${dx}
+pair_coeff      * 2 sph/dp-contact ${kn2} ${kn2} ${mu2} ${dx}
+pair_coeff      * 3 sph/dp-contact 0 0 0 ${dx}          # water is not a contact partner
+pair_coeff      * * sph/fluid-lj 1000.0 ${c0w} ${hw} r0 ${dx}
+fix             integrate all cdsph/integrate
+fix             grav all gravity 9.81 vector 0 -1 0
+fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
+                strength 2 ${c2} ${phi2} ${sigt2} weibull ${m_weibull} ${seed} smooth yes switch off
+
+# ------------------------------------------------------------------ (1) in-situ stress
+# servo gain (m/s per unit relative stress error) and top speed, drag relaxation time tau
+variable        gain index 2.0
+variable        vmax index 0.5
+variable        tau index 0.05
+fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${L} tangential free
+fix             llft lft cdsph/load velocity 0 0 0 normal x - area ${L} tangential free
+fix             ltop top cdsph/load servo y + target ${sv} gain ${gain} vmax ${vmax} area ${L} &
+                tol 0.01 hold 200 tangential free
+fix             lrgt rgt cdsph/load servo x + target ${sh} gain ${gain} vmax ${vmax} area ${L} &
+                tol 0.01 hold 200 tangential free
+# drag of relaxation time tau (the period of the domain's fundamental mode is 4 L / c_p = 0.12 s)
+fix             drag rock viscous $(v_m/v_tau)
+timestep        ${dt}
+variable        t equal time
+variable        s_top equal f_ltop[1]
+variable        s_rgt equal f_lrgt[1]
+variable        s_bot equal f_lbot
+variable        s_lft equal f_llft
+variable        stopped equal (f_ltop[3]==0)*(f_lrgt[3]==0)*(step>10)
+print           "# ${out} in-situ stress: dx = ${dx} m, targets ${sv} Pa (top), ${sh} Pa (right)" file ${out}.balance.dat screen no
+fix             bout all print $(ternary(round(v_dt_out/v_dt)>1,round(v_dt_out/v_dt),1)) &
+                "${t} ${s_top} ${s_rgt} ${s_bot} ${s_lft}" append ${out}.balance.dat screen no &
+                title "# time sigma_top sigma_right sigma_bottom sigma_left"
+fix             balanced all halt 10 v_stopped == 1 error continue
+thermo          200
+thermo_style    custom step time v_s_top v_s_rgt v_s_bot v_s_lft cpu
+run             $(round(v_t_balance/v_dt))
+unfix           balanced
+unfix           bout
+unfix           drag
+print           "QYS in-situ stress balanced at t = $(time:%.4f) s: top $(f_ltop[1]:%.4g) Pa, right $(f_lrgt[1]:%.4g) Pa, bottom $(f_lbot:%.4g) Pa, left $(f_llft:%.4g) Pa; cracks during the in-situ phase: $(f_frac)"
+
+# ------------------------------------------------------------------ (2) strengths on, time 0
+fix_modify      frac switch on
+reset_timestep  0 time 0.0
+
+# ------------------------------------------------------------------ (3) excavation
+region          arch block INF INF ${ys} INF INF INF units box
+fix             dig1 rock cdsph/eps delete polygon 4 $(v_xt-5) ${yf} $(v_xt+5) ${yf} &
+                $(v_xt+5) ${ys} $(v_xt-5) ${ys}
+fix             dig2 rock cdsph/eps delete disc ${xt} ${ys} 5.0 region arch
+
+# monitors
+compute         rh all property/atom rho
+region          probe sphere ${xp} ${yp} 0 ${r_probe} side in units box
+group           probe region probe
+compute         dsp probe displace/atom
+variable        isip atom i_phase==1
+variable        Ka atom ternary(type==2,${K2},${K1})
+variable        syy atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[2])
+variable        sxx atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[1])
+compute         pr all reduce/region probe sum v_isip v_syy v_sxx
+variable        sigma_v equal c_pr[2]/ternary(c_pr[1]>0,c_pr[1],1)
+variable        sigma_h equal c_pr[3]/ternary(c_pr[1]>0,c_pr[1],1)
+variable        dmag atom c_dsp[4]
+compute         pd probe reduce ave v_dmag
+variable        disp equal c_pd
+variable        nt equal f_frac[1]
+variable        ns equal f_frac[2]
+region          cave sphere ${xcv} ${ycv} 0 ${R_cave} side in units box
+variable        isw atom i_phase==0
+variable        pw atom v_isw*(1000.0*${c0w}^2/7*((c_rh/1000.0)^7-1))
+variable        vw atom v_isw*sqrt(vx^2+vy^2)
+compute         cw all reduce/region cave sum v_isw v_pw v_vw
+variable        cave_p equal c_cw[2]/ternary(c_cw[1]>0,c_cw[1],1)
+variable        cave_v equal c_cw[3]/ternary(c_cw[1]>0,c_cw[1],1)
+variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
+print           "# ${out}: side ${side}, dip ${dip} deg, dx = ${dx} m, h = ${h} m (water ${hw} m), dt = ${dt} s, cave ${xcv} ${ycv} R ${R_cave}, probe ${xp} ${yp} r ${r_probe}" file ${out}.dat screen no
+print           "# in-situ: top $(f_ltop[1]:%.6g) right $(f_lrgt[1]:%.6g) bottom $(f_lbot:%.6g) left $(f_llft:%.6g) Pa; strength factor ${sfac}; stresses compression positive (Pa), disp (m), cave_p (Pa), cave_v (m/s)" append ${out}.dat screen no
+fix             out all print ${every} "${t} ${sigma_v} ${sigma_h} ${disp} ${nt} ${ns} ${cave_p} ${cave_v}" &
+                append ${out}.dat screen no &
+                title "# time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v"
+dump            snap all custom $(ternary(round(v_t_dump/v_dt)>1,round(v_t_dump/v_dt),1)) &
+                ${out}.dump id type x y vx vy i_phase i_crack
+dump_modify     snap sort id
+thermo          $(ternary(round(0.02/v_dt)>1,round(0.02/v_dt),1))
+thermo_style    custom step time v_sigma_v v_sigma_h v_disp v_nt v_ns v_cave_p v_cave_v cpu
+run             ${nsteps}
