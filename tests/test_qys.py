@@ -167,7 +167,7 @@ def test_detect_four_stages_on_synthetic_curves():
 def test_detect_local_inrush_and_stable_cases():
     """A slow cave (PP 2 m/s < v_fast 5 m/s) stops at stage III (local inrush, no turn to overall);
     a stress that only rises (no drop) stops at stage II; a flat stress stays in stage I; a stress
-    that only falls goes through II and III."""
+    that only falls goes through II and III; with a displacement, III waits for 0.1 m of it."""
     t, s, p, v = synthetic(overall=False)
     st = qys.detect(t, s, p, v)
     assert st.stage == 3 and not st.overall and st.t_III is not None
@@ -180,10 +180,17 @@ def test_detect_local_inrush_and_stable_cases():
     fall = np.clip(5e6 * (0.3 - t) / 0.2, 0, 5e6)
     st3 = qys.detect(t, fall, p, v)
     assert st3.stage == 3 and abs(st3.t_II - 0.12) < 0.005 and abs(st3.t_III - 0.2) < 0.005
+    # stage III needs the blocks to slide: a measuring point that moves 5 cm stays in stage II,
+    # one that passes 0.1 m at 0.7 s enters III then
+    st4 = qys.detect(t, s, p, v, disp=np.full_like(t, 0.05))
+    assert st4.stage == 2 and st4.t_III is None
+    st5 = qys.detect(t, s, p, v, disp=0.1 * t / 0.7)
+    assert st5.stage == 3 and abs(st5.t_III - 0.7) < 0.002
 
 
 def test_risk_ranking_and_paper_order(tmp_path):
-    """Synthetic runs with stages IV (early), IV (late), III, II rank in that order, and the
+    """Synthetic runs with stages IV (early), IV (late), III, II rank in that order (ties: larger
+    displacement first), and the
     agreement with the paper's order for the roof (45, 60 before 30 before 0, 90) is 100% when
     the order is the paper's and 0% when it is reversed."""
     t, s, p, v = synthetic()

@@ -19,7 +19,10 @@ Stage and turning-point definitions (docs/qys.md; all thresholds are arguments):
   inrush) when, past the peak, it has fallen ``drop`` of the way to the lowest value after it (the
   rock between cave and tunnel has lost its load; a fall smaller than ``rise`` of the rise does
   not count); a stress that only falls (no rise) starts II when it has fallen ``rise`` and III
-  when it has fallen ``drop`` of the way to its lowest value, stage IV (collapse, overall inrush) when the pressure passes TP1 or the
+  when it has fallen ``drop`` of the way to its lowest value; and stage III also needs the
+  measuring point to have moved ``d_slide`` (0.1 m: blocks slide; an order of magnitude above the
+  elastic convergence of the openings, sigma a / E = 4 mm, and the 1-4 cm that cracking alone
+  gives in the sweep), stage IV (collapse, overall inrush) when the pressure passes TP1 or the
   cave speed enters fast propagation (first exceeds ``v_fast``), whichever is first and not before
   stage III, if the speed does reach ``v_fast``; otherwise not at all (local inrush only);
   a stage that does not follow from the curves is reported as not reached (None).
@@ -111,9 +114,12 @@ class Stages:
 
 
 def detect(t, stress, cave_p, cave_v, window: float = 0.02, rise: float = 0.1, drop: float = 0.5,
-           v_fast: float = 5.0, stress_window: float = 0.004) -> Stages:
+           v_fast: float = 5.0, stress_window: float = 0.004, disp=None,
+           d_slide: float = 0.1) -> Stages:
     """Stages I-IV and TP1/PP/TP2 from the monitor stress (compression positive), the cave's mean
-    water pressure and its mean water speed, sampled at times ``t`` (see the module docstring)."""
+    water pressure and its mean water speed, sampled at times ``t`` (see the module docstring);
+    with ``disp`` (displacement at the measuring point), stage III also needs it to reach
+    ``d_slide``."""
     t = np.asarray(t, dtype=float)
     if len(t) < 5:
         raise ValueError("need at least 5 samples to detect stages")
@@ -137,6 +143,9 @@ def detect(t, stress, cave_p, cave_v, window: float = 0.02, rise: float = 0.1, d
         # begun (rise of it), III when it is drop of the way down
         t_II = float(t[int(np.argmax(s <= s0 - rise * (s0 - s_low)))])
         t_III = float(t[int(np.argmax(s <= s0 - drop * (s0 - s_low)))])
+    if t_III is not None and disp is not None:
+        moved = np.nonzero(np.asarray(disp, dtype=float) >= d_slide)[0]
+        t_III = max(t_III, float(t[moved[0]])) if len(moved) else None
     k_pp = int(np.argmax(v))
     t_PP, v_PP = float(t[k_pp]), float(v[k_pp])
     k_tp1 = int(np.argmax(p[:k_pp + 1]))
@@ -169,12 +178,13 @@ class Result:
 
     @property
     def risk(self) -> tuple:
-        """Sort key, most dangerous first: stage reached, earlier overall inrush, then earlier
-        stage III, then larger displacement at the measuring point, then more cracks."""
+        """Sort key, most dangerous first: stage reached, earlier overall inrush, then larger
+        displacement at the measuring point, faster cave water (PP), more cracks. (Not the time
+        of stage III: at dx 1 m the excavation breaks the rock within milliseconds in every
+        scenario, and those milliseconds say nothing about the risk.)"""
         st = self.stages
-        return (-st.stage, st.t_IV if st.t_IV is not None else np.inf,
-                st.t_III if st.t_III is not None else np.inf, -self.disp_max,
-                -(self.cracks_tensile + self.cracks_shear))
+        return (-st.stage, st.t_IV if st.t_IV is not None else np.inf, -self.disp_max,
+                -st.v_PP, -(self.cracks_tensile + self.cracks_shear))
 
 
 def monitor_stress(tab: io.Table, side: str) -> np.ndarray:
@@ -187,7 +197,8 @@ def analyse(dat: str | Path, **kw) -> Result:
     """Stages and summary numbers of one ``qys_<side>_<dip>.dat``."""
     side, dip = parse(dat)
     tab = io.read_dat(dat)
-    st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"], **kw)
+    st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
+                disp=tab["disp"], **kw)
     return Result(Path(dat).stem, side, dip, st, float(np.max(tab["disp"])),
                   int(tab["cracks_tensile"][-1]), int(tab["cracks_shear"][-1]),
                   float(tab["time"][-1]))
@@ -231,7 +242,8 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
 
     side, dip = parse(dat)
     tab = io.read_dat(dat)
-    st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"])
+    st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
+                disp=tab["disp"])
     t = tab["time"]
     frames = []
     if dump is not None and Path(dump).exists():
@@ -243,9 +255,9 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
                 frames.append((best.step * dt, best))
     frames = frames[:6]
     ncol = max(3, len(frames))
-    fig = plt.figure(figsize=(3.2 * ncol, 6.4 if frames else 3.2))
-    gs = fig.add_gridspec(2 if frames else 1, 12)
-    ax1 = fig.add_subplot(gs[0, 0:4])
+    fig = plt.figure(figsize=(max(3.2 * ncol, 12.0), 6.6 if frames else 3.3))
+    gs = fig.add_gridspec(2 if frames else 1, 12, wspace=0.6)
+    ax1 = fig.add_subplot(gs[0, 0:3])
     name = "sigma_h" if side in ("roof", "bottom") else "sigma_v"
     ax1.plot(t, monitor_stress(tab, side) / 1e6, "k-", lw=1, label=name)
     ax1.set_xlabel("time (s)")
@@ -253,13 +265,13 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
     ax1b = ax1.twinx()
     ax1b.plot(t, tab["disp"], "g-", lw=1)
     ax1b.set_ylabel("displacement (m)", color="g")
-    ax2 = fig.add_subplot(gs[0, 4:8])
+    ax2 = fig.add_subplot(gs[0, 4:7])
     ax2.plot(t, tab["cracks_tensile"], color="#ff8c00", label="tensile")
     ax2.plot(t, tab["cracks_shear"], color="#d62728", label="shear")
     ax2.set_xlabel("time (s)")
     ax2.set_ylabel("cracked particles")
     ax2.legend(fontsize=7)
-    ax3 = fig.add_subplot(gs[0, 8:12])
+    ax3 = fig.add_subplot(gs[0, 8:11])
     ax3.plot(t, tab["cave_p"] / 1e6, "b-", lw=1)
     ax3.set_xlabel("time (s)")
     ax3.set_ylabel("cave pressure (MPa)", color="b")
@@ -315,14 +327,14 @@ def plot_geometry(dumps: dict, out: str | Path) -> Path:
 
     probe = {"roof": (35, 40.5), "bottom": (35, 29.5), "left": (29, 35), "right": (41, 35)}
     n = len(dumps)
-    fig, axs = plt.subplots(1, n, figsize=(3.2 * n, 3.4), squeeze=False)
+    fig, axs = plt.subplots(1, n, figsize=(4.2 * n, 4.4), squeeze=False)
     for ax, (title, path) in zip(axs.flat, dumps.items()):
         fr = io.read_dump(path)[0]
         x, y, ty, ph = fr["x"], fr["y"], fr["type"].astype(int), fr["i_phase"].astype(int)
         col = np.where(ty == 2, "#d9c08c", "#b0b0b0").astype(object)
         col[ph == 0] = "#1f77b4"
         col[(x < 0) | (x > 70) | (y < 0) | (y > 70)] = "#404040"
-        ax.scatter(x, y, c=list(col), s=0.6, marker="s", linewidths=0)
+        ax.scatter(x, y, c=list(col), s=2.2, marker="s", linewidths=0)
         side, _ = parse(title)
         ax.add_patch(plt.Circle(probe[side], 1.0, fill=False, color="r", lw=1))
         ax.set_aspect("equal")
@@ -416,7 +428,7 @@ def report(dats: list[str | Path], outdir: str | Path, plots: bool = True,
             f"{_f(s.p_TP2 and s.p_TP2 / 1e6, '{:.2f}')} | {s.s_peak / 1e6:.1f} | "
             f"{r.disp_max:.3f} | {r.cracks_tensile}/{r.cracks_shear} |")
     lines += ["", "Rows are in risk order, most dangerous first (stage reached, then earlier "
-              "overall inrush, earlier stage III, larger displacement, more cracks).", "",
+              "overall inrush, larger displacement, faster cave water, more cracks).", "",
               "## By cave position, beside the paper", ""]
     for side in SIDES:
         rs = [r for r in rank(results) if r.side == side]
