@@ -256,3 +256,14 @@ def test_main_scenario_full_run(tmp_path):
     assert abs(tab["time"][-1] - 2.0) < 0.01
     path = qys.report([tmp_path / "qys_bottom_60.dat"], tmp_path / "rep")
     assert "qys_bottom_60" in path.read_text() and (tmp_path / "rep" / "qys_bottom_60.png").exists()
+
+
+def test_smooth_keeps_length_and_mean():
+    """The moving average returns one value per sample even when the window is longer than the
+    series (a short test run), and keeps a linear ramp's interior values (a centred average)."""
+    t = np.linspace(0, 0.01, 11)
+    y = 3.0 + 2.0 * t
+    s = qys.smooth(t, y, 1.0)
+    assert len(s) == len(t)
+    s2 = qys.smooth(t, y, 0.003)
+    np.testing.assert_allclose(s2[2:-2], y[2:-2], rtol=1e-12)

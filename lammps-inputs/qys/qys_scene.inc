@@ -6,6 +6,10 @@
 # <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
 # and <out>.dump (id type x y vx vy i_phase i_crack every t_dump s of the excavation phase).
 #
+# Default dx 1 m: the stage reached and the displacement of the measuring point agree with dx
+# 0.5 m (within 7%), the crack counts do not (half the cracked area); it keeps the sweep of all 20
+# at 26 minutes and one scenario at 2 minutes on 2 cores (resolution study: docs/qys.md). The
+# paper's resolution is -var dx 0.2.
 # Scene (docs/qys.md; every number below is an index variable that -var overrides):
 # - 2D plane strain, 70 x 70 m of rock, particles on a square lattice of spacing dx.
 # - Tunnel: horseshoe 10 m wide and 9 m high, a 10 x 4 m rectangle under a semicircular arch of

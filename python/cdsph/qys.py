@@ -81,7 +81,7 @@ def smooth(t: np.ndarray, y: np.ndarray, window: float) -> np.ndarray:
     if len(t) < 3 or window <= 0:
         return y.copy()
     dt = float(np.median(np.diff(t)))
-    n = max(1, int(round(window / dt)))
+    n = min(max(1, int(round(window / dt))), len(y))   # np.convolve 'same' needs n <= len
     if n <= 1:
         return y.copy()
     k = np.ones(n)
