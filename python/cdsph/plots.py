@@ -201,6 +201,17 @@ def ucs_dip(result: dict, out: str | Path, paper: dict | None = None) -> Path:
     return _save(fig, out)
 
 
+def particle_colours(fr) -> list:
+    """Colours of a dump frame's particles: intact rock grey, bedding (type 2) tan, water blue,
+    tensile cracks orange, shear cracks red (the paper's Figs. 4-5 colours for the cracks)."""
+    ph, cr = fr["i_phase"].astype(int), fr["i_crack"].astype(int)
+    col = np.where(fr["type"].astype(int) == 2, "#d9c08c", "#b0b0b0").astype(object)
+    col[ph == 0] = "#1f77b4"
+    col[cr == 1] = "#ff8c00"
+    col[cr == 2] = "#d62728"
+    return list(col)
+
+
 def crack_pattern(frames: dict, out: str | Path, ncol: int = 3) -> Path:
     """Final crack patterns: intact rock grey, bedding tan, tensile cracks orange, shear cracks red,
     water blue (the paper's Figs. 4-5 colours for the cracks). ``frames``: {title: dump Frame}."""
@@ -210,13 +221,8 @@ def crack_pattern(frames: dict, out: str | Path, ncol: int = 3) -> Path:
     for ax in axs.flat:
         ax.axis("off")
     for ax, (title, fr) in zip(axs.flat, frames.items()):
-        x, y, t = fr["x"], fr["y"], fr["type"].astype(int)
-        ph, cr = fr["i_phase"].astype(int), fr["i_crack"].astype(int)
-        col = np.where(t == 2, "#d9c08c", "#b0b0b0").astype(object)
-        col[ph == 0] = "#1f77b4"
-        col[cr == 1] = "#ff8c00"
-        col[cr == 2] = "#d62728"
-        ax.scatter(x, y, c=list(col), s=2.0, marker="s", linewidths=0)
+        x, y, cr = fr["x"], fr["y"], fr["i_crack"].astype(int)
+        ax.scatter(x, y, c=particle_colours(fr), s=2.0, marker="s", linewidths=0)
         ax.set_aspect("equal")
         ax.set_title(f"{title}: {int((cr == 1).sum())} tensile, {int((cr == 2).sum())} shear", fontsize=8)
     return _save(fig, out)

@@ -238,7 +238,7 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .plots import _save
+    from .plots import _save, particle_colours
 
     side, dip = parse(dat)
     tab = io.read_dat(dat)
@@ -298,12 +298,8 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
     for i, (tt, fr) in enumerate(frames):
         w12 = 12 // max(len(frames), 1) if 12 % max(len(frames), 1) == 0 else 2
         ax = fig.add_subplot(gs[1, i * w12:(i + 1) * w12])
-        x, y, ty = fr["x"], fr["y"], fr["type"].astype(int)
-        ph, cr = fr["i_phase"].astype(int), fr["i_crack"].astype(int)
-        col = np.where(ty == 2, "#d9c08c", "#b0b0b0").astype(object)
-        col[ph == 0] = "#1f77b4"
-        col[cr == 1] = "#ff8c00"
-        col[cr == 2] = "#d62728"
+        x, y = fr["x"], fr["y"]
+        col = np.array(particle_colours(fr), dtype=object)
         w = (np.abs(x - 35) < 20) & (np.abs(y - 35) < 20)
         ax.scatter(x[w], y[w], c=list(col[w]), s=3.0, marker="s", linewidths=0)
         ax.set_aspect("equal")
@@ -323,16 +319,15 @@ def plot_geometry(dumps: dict, out: str | Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .plots import _save
+    from .plots import _save, particle_colours
 
     probe = {"roof": (35, 40.5), "bottom": (35, 29.5), "left": (29, 35), "right": (41, 35)}
     n = len(dumps)
     fig, axs = plt.subplots(1, n, figsize=(4.2 * n, 4.4), squeeze=False)
     for ax, (title, path) in zip(axs.flat, dumps.items()):
         fr = io.read_dump(path)[0]
-        x, y, ty, ph = fr["x"], fr["y"], fr["type"].astype(int), fr["i_phase"].astype(int)
-        col = np.where(ty == 2, "#d9c08c", "#b0b0b0").astype(object)
-        col[ph == 0] = "#1f77b4"
+        x, y = fr["x"], fr["y"]
+        col = np.array(particle_colours(fr), dtype=object)
         col[(x < 0) | (x > 70) | (y < 0) | (y > 70)] = "#404040"
         ax.scatter(x, y, c=list(col), s=2.2, marker="s", linewidths=0)
         side, _ = parse(title)
