@@ -19,7 +19,7 @@ t0=$(date +%s)
 mpirun --oversubscribe -np "$np" "$top/build/lmp" -in "$name.in" -var out "$out/$name" \
   "${vars[@]}" -log "$out/log.lammps" -screen none
 t1=$(date +%s)
-grep "^QYS in-situ stress balanced" "$out/log.lammps" || true
+grep "^QYS in-situ stress phase ended" "$out/log.lammps" || true
 "$top/.venv/bin/cdsph" qys "$out/$name.dat" -o "$out" \
   --command "mpirun -np $np lmp -in $name.in ${vars[*]:-}" --wall $((t1 - t0))
 "$top/.venv/bin/cdsph" log "$out/log.lammps"

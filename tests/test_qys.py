@@ -91,11 +91,11 @@ def test_in_situ_stress_reaches_targets(balance):
     +2.9% at dx 2 m, +6.2% at dx 1 m (the servos stop when the faces are within 1% while the
     body still settles under the drag); tolerance 8%."""
     bal, _, log = balance[1]
-    m = re.search(r"QYS in-situ stress balanced at t = (\S+) s: top (\S+) Pa, right (\S+) Pa, "
+    m = re.search(r"QYS in-situ stress phase ended at t = (\S+) s: top (\S+) Pa, right (\S+) Pa, "
                   r"bottom (\S+) Pa, left (\S+) Pa", log)
     assert m, log[-2000:]
     t_bal, top, rgt, bot, lft = (float(v) for v in m.groups())
-    assert t_bal < 1.0                          # the servos stopped before t_balance
+    assert t_bal < 1.0 and "servos had not stopped" not in log   # stopped before t_balance
     assert abs(top / 10e6 - 1) < 0.05, top
     assert abs(rgt / 5e6 - 1) < 0.05, rgt
     assert abs(lft / rgt - 1) < 0.05, (lft, rgt)

@@ -206,10 +206,11 @@ fix             balanced all halt 10 v_stopped == 1 error continue
 thermo          200
 thermo_style    custom step time v_s_top v_s_rgt v_s_bot v_s_lft cpu
 run             $(round(v_t_balance/v_dt))
+if "$(v_stopped) == 0" then "print 'WARNING: QYS in-situ stress: the servos had not stopped by t_balance = ${t_balance} s (run longer with -var t_balance); the excavation starts from the stress reached'"
 unfix           balanced
 unfix           bout
 unfix           drag
-print           "QYS in-situ stress balanced at t = $(time:%.4f) s: top $(f_ltop[1]:%.4g) Pa, right $(f_lrgt[1]:%.4g) Pa, bottom $(f_lbot:%.4g) Pa, left $(f_llft:%.4g) Pa; cracks during the in-situ phase: $(f_frac)"
+print           "QYS in-situ stress phase ended at t = $(time:%.4f) s: top $(f_ltop[1]:%.4g) Pa, right $(f_lrgt[1]:%.4g) Pa, bottom $(f_lbot:%.4g) Pa, left $(f_llft:%.4g) Pa; cracks during the in-situ phase: $(f_frac)"
 
 # ------------------------------------------------------------------ (2) strengths on, time 0
 fix_modify      frac switch on
