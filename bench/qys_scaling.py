@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Cost of the full CDSPH step (rock, contact, water) on a QYS deck: growth with the particle count
+and 1 against 2 ranks.
+
+    .venv/bin/python bench/qys_scaling.py [--deck qys_roof_45] [--dx 2.0 1.0 0.63] [--steps 400]
+                                          [--np 1 2] [--repeat 2]
+
+Each run does a short in-situ phase (t_balance = 20 steps) and then --steps excavation steps
+(strengths on, tunnel excavated, cracking under way); the excavation run's Loop time gives the
+particle-steps per second (best of --repeat). Prints, per dx and rank count: particles, steps,
+loop time, particle-steps/s, the memory LAMMPS reports per rank (bytes per particle), then the
+slope of log(cost per step) against log(N) (1 = linear) and the 2-rank speed-up at each dx.
+Measures; asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from cdsph import io  # noqa: E402
+
+QYS = ROOT / "lammps-inputs" / "qys"
+LMP = ROOT / "build" / "lmp"
+_MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
+
+
+def run(deck: str, dx: float, steps: int, np_: int, work: Path) -> dict:
+    dt = 0.25 * 1.2 * dx / 2400.0          # the deck's time step (matrix Courant limit)
+    log = work / f"log.{dx}.{np_}"
+    cmd = [str(LMP), "-in", f"{deck}.in", "-var", "dx", str(dx), "-var", "t_balance",
+           str(20.5 * dt), "-var", "t_end", str(steps * dt), "-var", "out", str(work / "o"),
+           "-var", "t_dump", "1e9", "-log", str(log), "-screen", "none"]
+    if np_ > 1:
+        cmd = ["mpirun", "--oversubscribe", "-np", str(np_)] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    subprocess.run(cmd, cwd=QYS, env=env, check=True)
+    lg = io.read_log(log)
+    mem = [float(m) for m in _MEM.findall(log.read_text())]
+    n, s, t = lg.atoms[-1], lg.steps[-1], lg.loop_times[-1]
+    return {"atoms": n, "steps": s, "loop": t, "rate": n * s / t,
+            "bytes": mem[-1] * 2 ** 20 * np_ / n if mem else float("nan")}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--deck", default="qys_roof_45")
+    ap.add_argument("--dx", type=float, nargs="+", default=[2.0, 1.0, 0.63])
+    ap.add_argument("--steps", type=int, default=400)
+    ap.add_argument("--np", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=2)
+    a = ap.parse_args()
+    res: dict = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for dx in a.dx:
+            for n in a.np:
+                best = None
+                for _ in range(a.repeat):
+                    r = run(a.deck, dx, a.steps, n, Path(tmp))
+                    best = r if best is None or r["rate"] > best["rate"] else best
+                res[dx, n] = best
+                print(f"{a.deck} dx {dx} m, {n} rank(s): {best['atoms']} particles, "
+                      f"{best['steps']} steps in {best['loop']:.2f} s: {best['rate']:.3g} "
+                      f"particle-steps/s, {best['bytes']:.0f} bytes/particle", flush=True)
+    for n in a.np:
+        pts = sorted((res[dx, n]["atoms"], res[dx, n]["loop"] / res[dx, n]["steps"]) for dx in a.dx)
+        if len(pts) >= 2:
+            x, y = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
+            slope = np.polyfit(x, y, 1)[0]
+            print(f"{n} rank(s): cost per step ~ N^{slope:.3f} over N = {pts[0][0]}..{pts[-1][0]} "
+                  f"({pts[-1][0] / pts[0][0]:.1f}x)")
+    if 1 in a.np and 2 in a.np:
+        for dx in a.dx:
+            print(f"dx {dx}: 2 ranks / 1 rank speed-up {res[dx, 2]['rate'] / res[dx, 1]['rate']:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
