@@ -2,14 +2,15 @@
 """Cost of the full CDSPH step (rock, contact, water) on a QYS deck: growth with the particle count
 and 1 against 2 ranks.
 
-    .venv/bin/python bench/qys_scaling.py [--deck qys_roof_45] [--dx 2.0 1.0 0.63] [--steps 400]
+    .venv/bin/python bench/qys_scaling.py [--deck qys_roof_45] [--dx 2.0 1.0 0.6 0.45] [--steps 400]
                                           [--np 1 2] [--repeat 2]
 
 Each run does a short in-situ phase (t_balance = 20 steps) and then --steps excavation steps
 (strengths on, tunnel excavated, cracking under way); the excavation run's Loop time gives the
 particle-steps per second (best of --repeat). Prints, per dx and rank count: particles, steps,
 loop time, particle-steps/s, the memory LAMMPS reports per rank (bytes per particle), then the
-slope of log(cost per step) against log(N) (1 = linear) and the 2-rank speed-up at each dx.
+slope of log(cost per step) against log(N) (1 = linear), the memory per particle (slope of the
+reported total against N, without the fixed part) and the 2-rank speed-up at each dx.
 Measures; asserts nothing.
 """
 
@@ -39,7 +40,7 @@ def run(deck: str, dx: float, steps: int, np_: int, work: Path) -> dict:
     log = work / f"log.{dx}.{np_}"
     cmd = [str(LMP), "-in", f"{deck}.in", "-var", "dx", str(dx), "-var", "t_balance",
            str(20.5 * dt), "-var", "t_end", str(steps * dt), "-var", "out", str(work / "o"),
-           "-var", "t_dump", "1e9", "-log", str(log), "-screen", "none"]
+           "-var", "t_dump", str(2 * steps * dt), "-log", str(log), "-screen", "none"]
     if np_ > 1:
         cmd = ["mpirun", "--oversubscribe", "-np", str(np_)] + cmd
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
@@ -54,7 +55,7 @@ def run(deck: str, dx: float, steps: int, np_: int, work: Path) -> dict:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--deck", default="qys_roof_45")
-    ap.add_argument("--dx", type=float, nargs="+", default=[2.0, 1.0, 0.63])
+    ap.add_argument("--dx", type=float, nargs="+", default=[2.0, 1.0, 0.6, 0.45])
     ap.add_argument("--steps", type=int, default=400)
     ap.add_argument("--np", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeat", type=int, default=2)
@@ -78,6 +79,12 @@ def main() -> int:
             slope = np.polyfit(x, y, 1)[0]
             print(f"{n} rank(s): cost per step ~ N^{slope:.3f} over N = {pts[0][0]}..{pts[-1][0]} "
                   f"({pts[-1][0] / pts[0][0]:.1f}x)")
+            # memory: the report includes a fixed part per rank; the slope is the cost per particle
+            mem = sorted((res[dx, n]["atoms"], res[dx, n]["bytes"] * res[dx, n]["atoms"])
+                         for dx in a.dx)
+            marg = np.polyfit([m[0] for m in mem], [m[1] for m in mem], 1)
+            print(f"{n} rank(s): memory {marg[0]:.0f} bytes per particle + {marg[1] / 2 ** 20:.1f} "
+                  f"MiB fixed (linear fit of LAMMPS's per-rank report x ranks)")
     if 1 in a.np and 2 in a.np:
         for dx in a.dx:
             print(f"dx {dx}: 2 ranks / 1 rank speed-up {res[dx, 2]['rate'] / res[dx, 1]['rate']:.2f}")
