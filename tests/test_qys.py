@@ -52,6 +52,10 @@ def test_every_deck_runs_and_builds_its_geometry(tmp_path, name):
         assert np.all(np.isfinite(tab[k])), k
     assert np.all(tab["cave_p"] > 0)          # the cave is full of water at 0.12 MPa and more
     assert f"side {side}, dip {dip} deg" in tab.header[0]
+    # the measuring point is the middle of the 2 m between cave wall and tunnel
+    xp, yp, rp = qys.probe(tab)
+    expect = {"roof": (35, 40.5), "bottom": (35, 29.5), "left": (29, 35), "right": (41, 35)}[side]
+    assert (xp, yp, rp) == (*expect, 1.0)
 
 
 @pytest.mark.parametrize("var,value,expected", [
@@ -87,9 +91,9 @@ def test_in_situ_stress_reaches_targets(balance):
     within 5%, and bottom = top + the weight per metre of face, g / L times the mass the bottom
     carries: the 70 x 70 m of rock (less the lighter cave water), the two side faces (rollers: their
     weight hangs on the rock by shear) and the bottom face's own three rows (fix gravity acts
-    before fix cdsph/load reads the reaction; the top face's weight goes into its servo). Measured
-    +2.9% at dx 2 m, +6.2% at dx 1 m (the servos stop when the faces are within 1% while the
-    body still settles under the drag); tolerance 8%."""
+    before fix cdsph/load reads the reaction; the top face's weight goes into its servo), within
+    the issue's 5%. Measured +2.9% at this dx 2 m (+6.2% at dx 1 m: the servos stop when the faces
+    are within 1% while the body still settles under the drag)."""
     bal, _, log = balance[1]
     m = re.search(r"QYS in-situ stress phase ended at t = (\S+) s: top (\S+) Pa, right (\S+) Pa, "
                   r"bottom (\S+) Pa, left (\S+) Pa", log)
@@ -102,7 +106,7 @@ def test_in_situ_stress_reaches_targets(balance):
     L, dx, g, rho = 70.0, 2.0, 9.81, 2500.0
     mass = rho * L * L - (rho - 1000.0) * np.pi * 36 + rho * 3 * dx * L * 3
     weight = mass * g / L
-    assert abs((bot - top) / weight - 1) < 0.08, (bot - top, weight)
+    assert abs((bot - top) / weight - 1) < 0.05, (bot - top, weight)
     # the last balance samples agree with the printed values (the file is the same run)
     assert abs(bal["sigma_top"][-1] / top - 1) < 0.01
 

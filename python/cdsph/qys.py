@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -187,6 +188,16 @@ class Result:
                 -st.v_PP, -(self.cracks_tensile + self.cracks_shear))
 
 
+def probe(tab: io.Table) -> tuple[float, float, float]:
+    """Measuring point (x, y) and radius of a run, from the header line the deck writes
+    ("... probe x y r radius")."""
+    for line in tab.header:
+        m = re.search(r"probe ([-+0-9.eE]+) ([-+0-9.eE]+) r ([-+0-9.eE]+)", line)
+        if m:
+            return float(m.group(1)), float(m.group(2)), float(m.group(3))
+    raise KeyError("no 'probe x y r R' in the header of the table")
+
+
 def monitor_stress(tab: io.Table, side: str) -> np.ndarray:
     """The stress along the water-resistant rock, tangential to both openings: sigma_h for roof and
     bottom caves, sigma_v for sidewall caves (docs/qys.md: why not the component across it)."""
@@ -313,7 +324,8 @@ def plot_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = No
 
 def plot_geometry(dumps: dict, out: str | Path) -> Path:
     """The scene as built at t = 0 (first frame of each dump, ``dumps`` = {title: path}): rock
-    matrix grey, bedding tan, water blue, boundary faces dark, the measuring circle red."""
+    matrix grey, bedding tan, water blue, boundary faces dark, the measuring circle red (from the
+    .dat beside the dump)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -321,7 +333,6 @@ def plot_geometry(dumps: dict, out: str | Path) -> Path:
 
     from .plots import _save, particle_colours
 
-    probe = {"roof": (35, 40.5), "bottom": (35, 29.5), "left": (29, 35), "right": (41, 35)}
     n = len(dumps)
     fig, axs = plt.subplots(1, n, figsize=(4.2 * n, 4.4), squeeze=False)
     for ax, (title, path) in zip(axs.flat, dumps.items()):
@@ -330,8 +341,10 @@ def plot_geometry(dumps: dict, out: str | Path) -> Path:
         col = np.array(particle_colours(fr), dtype=object)
         col[(x < 0) | (x > 70) | (y < 0) | (y > 70)] = "#404040"
         ax.scatter(x, y, c=list(col), s=2.2, marker="s", linewidths=0)
-        side, _ = parse(title)
-        ax.add_patch(plt.Circle(probe[side], 1.0, fill=False, color="r", lw=1))
+        dat = Path(path).with_suffix(".dat")
+        if dat.exists():
+            xp, yp, rp = probe(io.read_dat(dat))
+            ax.add_patch(plt.Circle((xp, yp), rp, fill=False, color="r", lw=1))
         ax.set_aspect("equal")
         ax.set_title(title, fontsize=8)
         ax.tick_params(labelsize=6)
@@ -552,14 +565,7 @@ def main(argv=None) -> int:
     s.add_argument("--outdir", default="qys_runs")
     s.add_argument("--var", action="append", default=[], help="NAME=VALUE for every deck")
     s.add_argument("--no-report", action="store_true")
-    r = sub.add_parser("report", help="report of finished runs")
-    r.add_argument("dat", nargs="+")
-    r.add_argument("-o", "--outdir", default="qys_report")
-    r.add_argument("--no-plots", action="store_true")
-    args = p.parse_args(argv)
-    if args.cmd == "report":
-        print("wrote", report(args.dat, args.outdir, plots=not args.no_plots))
-        return 0
+    args = p.parse_args(argv)     # the report of finished runs alone: ``cdsph qys``
     from mpi4py import MPI
 
     world = MPI.COMM_WORLD
