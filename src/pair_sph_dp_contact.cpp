@@ -84,16 +84,6 @@ PairSPHDPContact::~PairSPHDPContact()
 
 /* ---------------------------------------------------------------------- */
 
-bool PairSPHDPContact::eligible(int pi, int pj) const
-{
-  if (pi == WATER || pj == WATER) return false;
-  if (pi == DP || pj == DP) return true;
-  if (!walls) return false;
-  return (pi == BOUNDARY && pj == ROCK) || (pi == ROCK && pj == BOUNDARY);
-}
-
-/* ---------------------------------------------------------------------- */
-
 void PairSPHDPContact::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -132,17 +122,30 @@ void PairSPHDPContact::compute(int eflag, int vflag)
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
       double *fs = &allshear[3 * jj];
+      // not touching: no history. fix neigh/history gives a pair that did not touch at the last
+      // list build zero values, so only a pair that touched last step has anything to clear.
+      // Most neighbours in a rock mass are intact-intact pairs that never touch: the phase
+      // test comes first, before the coordinates are loaded
+      if (!eligible(pi, phase[j])) {
+        if (touch[jj]) {
+          touch[jj] = 0;
+          fs[0] = fs[1] = fs[2] = 0.0;
+        }
+        continue;
+      }
+      const int jtype = type[j];
       const double k_n = kn[itype][jtype];
       const double dx = x[i][0] - x[j][0];
       const double dy = x[i][1] - x[j][1];
       const double dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double dc = d0[itype][jtype];
-      if (k_n == 0.0 || !eligible(pi, phase[j]) || rsq >= dc * dc || rsq == 0.0) {
-        touch[jj] = 0;
-        fs[0] = fs[1] = fs[2] = 0.0;
+      if (k_n == 0.0 || rsq >= dc * dc || rsq == 0.0) {
+        if (touch[jj]) {
+          touch[jj] = 0;
+          fs[0] = fs[1] = fs[2] = 0.0;
+        }
         continue;
       }
       touch[jj] = 1;

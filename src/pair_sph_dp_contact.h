@@ -11,6 +11,7 @@ PairStyle(sph/dp-contact,PairSPHDPContact);
 #ifndef LMP_PAIR_SPH_DP_CONTACT_H
 #define LMP_PAIR_SPH_DP_CONTACT_H
 
+#include "cdsph_kernel.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
@@ -44,7 +45,17 @@ class PairSPHDPContact : public Pair {
   double ncontact;    // contacts touching on this rank at the last compute
 
   void allocate();
-  bool eligible(int pi, int pj) const;
+  // pairs that can touch: anything with a DP, and rock on boundary particles with 'walls yes'
+  // (in the header so that the pair loop inlines it: it was a call through the PLT per neighbour);
+  // never water (phases: cdsph_kernel.h)
+  bool eligible(int pi, int pj) const
+  {
+    if (pi == CDSPH::WATER || pj == CDSPH::WATER) return false;
+    if (pi == CDSPH::DP || pj == CDSPH::DP) return true;
+    if (!walls) return false;
+    return (pi == CDSPH::BOUNDARY && pj == CDSPH::ROCK) ||
+        (pi == CDSPH::ROCK && pj == CDSPH::BOUNDARY);
+  }
 };
 
 }    // namespace LAMMPS_NS

@@ -72,7 +72,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   w_self = 1.0;
   phase_index = s_index = ds_index = -1;
   nmax = 0;
-  acc = cauchy = srho = rart = ssm = nullptr;
+  acc = cauchy = pk = ssm = nullptr;
   vol = nullptr;
   pairs = nullptr;
   npairs = maxpairs = 0;
@@ -87,8 +87,7 @@ PairSPHRockDamage::~PairSPHRockDamage()
 {
   memory->destroy(acc);
   memory->destroy(cauchy);
-  memory->destroy(srho);
-  memory->destroy(rart);
+  memory->destroy(pk);
   memory->destroy(ssm);
   memory->destroy(vol);
   memory->destroy(bcorr);
@@ -119,16 +118,14 @@ void PairSPHRockDamage::grow(int n)
   nmax = n;
   memory->destroy(acc);
   memory->destroy(cauchy);
-  memory->destroy(srho);
-  memory->destroy(rart);
+  memory->destroy(pk);
   memory->destroy(ssm);
   memory->destroy(vol);
   memory->destroy(bcorr);
   memory->create(bcorr, nmax, 6, "sph/rock-damage:bcorr");
   memory->create(acc, nmax, NACC, "sph/rock-damage:acc");
   memory->create(cauchy, nmax, 6, "sph/rock-damage:cauchy");
-  memory->create(srho, nmax, 6, "sph/rock-damage:srho");
-  memory->create(rart, nmax, 6, "sph/rock-damage:rart");
+  memory->create(pk, nmax, PK, "sph/rock-damage:pk");
   memory->create(ssm, nmax, 7, "sph/rock-damage:ssm");
   memory->create(vol, nmax, "sph/rock-damage:vol");
 }
@@ -169,46 +166,48 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   // the normalisation) and grad_a W_ab = d * F (F = sigma/h^(d+2) w'(q)/q < 0); a DP (phase 2)
   // or any other phase drops out here (psi = 0, Eqs. 7-8)
   npairs = 0;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    if (phase[i] != ROCK) continue;
-    const int itype = type[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    if (npairs + jnum > maxpairs) {
-      maxpairs = npairs + jnum + maxpairs / 2 + 1024;
-      memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
+  auto pass0 = [&](auto kc) {
+    constexpr int KER = decltype(kc)::value;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (phase[i] != ROCK) continue;
+      const int itype = type[i];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+      if (npairs + jnum > maxpairs) {
+        maxpairs = npairs + jnum + maxpairs / 2 + 1024;
+        memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
+      }
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (phase[j] != ROCK) continue;
+        const int jtype = type[j];
+        const double d0 = xi - x[j][0], d1 = yi - x[j][1], d2 = zi - x[j][2];
+        const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
+        if (rsq >= cutsq[itype][jtype]) continue;
+        double w, dwq;
+        shape_in<KER>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
+        RockPair &p = pairs[npairs++];
+        p.i = i;
+        p.j = j;
+        p.d[0] = d0;
+        p.d[1] = d1;
+        p.d[2] = d2;
+        p.w = w;
+        p.F = ffac[itype][jtype] * dwq;
+      }
     }
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (phase[j] != ROCK) continue;
-      const int jtype = type[j];
-      const double d0 = xi - x[j][0], d1 = yi - x[j][1], d2 = zi - x[j][2];
-      const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
-      if (rsq >= cutsq[itype][jtype]) continue;
-      double w, dwq;
-      if (kernel == WENDLAND)
-        shape_in<WENDLAND>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
-      else
-        shape_in<CUBIC>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
-      RockPair &p = pairs[npairs++];
-      p.i = i;
-      p.j = j;
-      p.d[0] = d0;
-      p.d[1] = d1;
-      p.d[2] = d2;
-      p.rsq = rsq;
-      p.w = w;
-      p.F = ffac[itype][jtype] * dwq;
-    }
-  }
+  };
+  if (kernel == WENDLAND)
+    pass0(std::integral_constant<int, WENDLAND>{});
+  else
+    pass0(std::integral_constant<int, CUBIC>{});
 
   // pass 1: velocity gradient L (0-8), correction matrix A = sum_b V_b (x_b - x_a) (x) grad_a W
   // (9-14: xx yy zz xy xz yz), smoothed Cauchy stress sum_b V_b sigma_b W_ab (15-20) and its
   // Shepard weight (21), self included in the last two
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NACC; k++) acc[i][k] = 0.0;
+  if (nall > 0) memset(&acc[0][0], 0, sizeof(double) * NACC * nall);    // one contiguous block
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
     const int t = type[i];
@@ -242,8 +241,10 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   // ND = 2: no z components (d_z = v_z = 0, and with them L, A and the xz, yz stresses)
   auto pass1 = [&](auto ndc) {
     constexpr int ND = decltype(ndc)::value;
-    for (int n = 0; n < npairs; n++) {
-      const RockPair &p = pairs[n];
+    const int np1 = npairs;
+    const RockPair *const pr1 = pairs;
+    for (int n = 0; n < np1; n++) {
+      const RockPair &p = pr1[n];
       const int i = p.i, j = p.j;
       const double *d = p.d;
       const double F = p.F;
@@ -355,81 +356,121 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     commflag = COMM_S;
   }
 
-  // per particle: sigma/rho^2 and the artificial stress R of local and ghost rock (ghost S and rho
-  // are current)
+  // per particle, one packed record for pass 2 (the loop reads it for j at random: one record
+  // instead of six arrays, 2D components first so that a 2D pair touches 104 of its bytes):
+  // sigma/rho^2, the artificial stress R, the correction B, velocity, density and mass of local
+  // and ghost rock (ghost S and rho are current)
+  const double art_eps_l = art_eps;
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
     const double ir2 = 1.0 / (rho[i] * rho[i]);
-    for (int k = 0; k < 6; k++) srho[i][k] = cauchy[i][k] * ir2;
-    if (art_eps == 0.0)
-      for (int k = 0; k < 6; k++) rart[i][k] = 0.0;
+    double *q = pk[i];
+    double r6[6];
+    if (art_eps_l == 0.0)
+      for (int k = 0; k < 6; k++) r6[k] = 0.0;
     else
-      artificial_stress(cauchy[i], ir2, rart[i]);
+      artificial_stress(cauchy[i], ir2, r6);
+    for (int k = 0; k < 6; k++) {
+      q[PK_S[k]] = cauchy[i][k] * ir2;
+      q[PK_R[k]] = r6[k];
+      q[PK_B[k]] = correct ? bcorr[i][k] : 0.0;
+    }
+    q[P_VX] = v[i][0];
+    q[P_VY] = v[i][1];
+    q[P_VZ] = v[i][2];
+    q[P_RHO] = rho[i];
+    q[P_M] = rmass ? rmass[i] : mass[type[i]];
   }
+
+  // per type pair constants in one flat table
+  const int nt1 = atom->ntypes + 1;
+  tpair.resize((size_t) nt1 * nt1);
+  for (int a = 1; a < nt1; a++)
+    for (int b = 1; b < nt1; b++) {
+      TypePair &t = tpair[(size_t) a * nt1 + b];
+      t.h = h[a][b];
+      t.b1 = beta1[a][b];
+      t.b2 = beta2[a][b];
+      t.cbar = 0.5 * (cp[a] + cp[b]);
+      t.iwdp = iwdp[a][b];
+    }
 
   // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
   const bool art4 = (art_n == 4.0);
   const bool art_excess = (art_form == ART_EXCESS);
+  const bool art_on = art_eps_l > 0.0;
+  const double art_n_l = art_n;
+  const bool corr = correct != 0;
+  const int np = npairs;
+  const RockPair *const pr = pairs;
+  const TypePair *const tp = tpair.data();
+  double **const q = pk;
   auto pass2 = [&](auto ndc) {
     constexpr int ND = decltype(ndc)::value;
-    for (int n = 0; n < npairs; n++) {
-      const RockPair &p = pairs[n];
+    for (int n = 0; n < np; n++) {
+      const RockPair &p = pr[n];
       const int i = p.i, j = p.j;
       const int itype = type[i], jtype = type[j];
+      const TypePair &t2 = tp[itype * nt1 + jtype];
       const double *d = p.d;
       const double F = p.F;
-      const double mi = rmass ? rmass[i] : mass[itype];
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      double vdotr = 0.0;
-      for (int a = 0; a < ND; a++) vdotr += (v[i][a] - v[j][a]) * d[a];
-      double pv = 0.0;
-      if (vdotr < 0.0) {
-        const double hij = h[itype][jtype];
-        const double muab = hij * vdotr / (p.rsq + 0.01 * hij * hij);
-        const double cbar = 0.5 * (cp[itype] + cp[jtype]);
-        pv = (-beta1[itype][jtype] * cbar * muab + beta2[itype][jtype] * muab * muab) /
-            (0.5 * (rho[i] + rho[j]));
-      }
+      const double *A = q[i], *B = q[j];
+      const double mi = A[P_M];
+      const double mj = B[P_M];
+      double vdotr = (A[P_VX] - B[P_VX]) * d[0] + (A[P_VY] - B[P_VY]) * d[1];
+      if (ND == 3) vdotr += (A[P_VZ] - B[P_VZ]) * d[2];
+      // Monaghan's viscosity, approaching pairs only: branch-free (the sign of v.r is random
+      // from pair to pair, a branch on it mispredicts), mu = 0 gives exactly Pi = 0
+      const double hij = t2.h;
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];    // as in pass 0
+      const double muab = hij * (vdotr < 0.0 ? vdotr : 0.0) / (rsq + 0.01 * hij * hij);
+      const double pv =
+          (-t2.b1 * t2.cbar * muab + t2.b2 * muab * muab) / (0.5 * (A[P_RHO] + B[P_RHO]));
       // artificial stress factor f^n with f = W(r)/W(dp)
       double fn = 0.0;
-      if (art_eps > 0.0) {
-        const double q = p.w * iwdp[itype][jtype];
+      if (art_on) {
+        const double qq = p.w * t2.iwdp;
         if (art4) {
-          const double q2 = q * q;
+          const double q2 = qq * qq;
           fn = q2 * q2;
         } else
-          fn = pow(q, art_n);
+          fn = pow(qq, art_n_l);
         // excess form: only the part of f^n above its value at the initial spacing, so that the
         // term vanishes on the undisturbed lattice and does not change the resolved stiffness
         if (art_excess) fn = (fn > 1.0) ? fn - 1.0 : 0.0;
       }
       // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
-      const double *sa = srho[i], *sb = srho[j], *ra = rart[i], *rb = rart[j];
       const double mimjF = mi * mj * F;
       double fx, fy, fz;
-      if (correct) {
+      if (corr) {
         // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
-        const double *ba = bcorr[i], *bb = bcorr[j];
-        double t[6];
         if (ND == 2) {    // t_zz, t_xz, t_yz do not enter the in-plane force
-          t[0] = (ra[0] + rb[0]) * fn - pv;
-          t[1] = (ra[1] + rb[1]) * fn - pv;
-          t[3] = (ra[3] + rb[3]) * fn;
+          const double t0 = (A[P_RXX] + B[P_RXX]) * fn - pv;
+          const double t1 = (A[P_RYY] + B[P_RYY]) * fn - pv;
+          const double t3 = (A[P_RXY] + B[P_RXY]) * fn;
+          const double ga0 = A[P_BXX] * d[0] + A[P_BXY] * d[1];
+          const double ga1 = A[P_BXY] * d[0] + A[P_BYY] * d[1];
+          const double gb0 = B[P_BXX] * d[0] + B[P_BXY] * d[1];
+          const double gb1 = B[P_BXY] * d[0] + B[P_BYY] * d[1];
+          fx = mimjF *
+              (t0 * d[0] + t3 * d[1] + A[P_SXX] * ga0 + A[P_SXY] * ga1 + B[P_SXX] * gb0 +
+               B[P_SXY] * gb1);
+          fy = mimjF *
+              (t3 * d[0] + t1 * d[1] + A[P_SXY] * ga0 + A[P_SYY] * ga1 + B[P_SXY] * gb0 +
+               B[P_SYY] * gb1);
+          fz = 0.0;
         } else {
-          for (int k = 0; k < 6; k++) t[k] = (ra[k] + rb[k]) * fn;
+          double t[6], sa[6], sb[6], ba[6], bb[6];
+          for (int k = 0; k < 6; k++) {
+            t[k] = (A[PK_R[k]] + B[PK_R[k]]) * fn;
+            sa[k] = A[PK_S[k]];
+            sb[k] = B[PK_S[k]];
+            ba[k] = A[PK_B[k]];
+            bb[k] = B[PK_B[k]];
+          }
           t[0] -= pv;
           t[1] -= pv;
           t[2] -= pv;
-        }
-        if (ND == 2) {
-          const double ga0 = ba[0] * d[0] + ba[3] * d[1], ga1 = ba[3] * d[0] + ba[1] * d[1];
-          const double gb0 = bb[0] * d[0] + bb[3] * d[1], gb1 = bb[3] * d[0] + bb[1] * d[1];
-          fx = mimjF *
-              (t[0] * d[0] + t[3] * d[1] + sa[0] * ga0 + sa[3] * ga1 + sb[0] * gb0 + sb[3] * gb1);
-          fy = mimjF *
-              (t[3] * d[0] + t[1] * d[1] + sa[3] * ga0 + sa[1] * ga1 + sb[3] * gb0 + sb[1] * gb1);
-          fz = 0.0;
-        } else {
           const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
                                 ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
                                 ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
@@ -448,15 +489,16 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
         }
       } else {
         if (ND == 2) {
-          const double t0 = sa[0] + sb[0] + (ra[0] + rb[0]) * fn - pv;
-          const double t1 = sa[1] + sb[1] + (ra[1] + rb[1]) * fn - pv;
-          const double t3 = sa[3] + sb[3] + (ra[3] + rb[3]) * fn;
+          const double t0 = A[P_SXX] + B[P_SXX] + (A[P_RXX] + B[P_RXX]) * fn - pv;
+          const double t1 = A[P_SYY] + B[P_SYY] + (A[P_RYY] + B[P_RYY]) * fn - pv;
+          const double t3 = A[P_SXY] + B[P_SXY] + (A[P_RXY] + B[P_RXY]) * fn;
           fx = mimjF * (t0 * d[0] + t3 * d[1]);
           fy = mimjF * (t3 * d[0] + t1 * d[1]);
           fz = 0.0;
         } else {
           double t[6];
-          for (int k = 0; k < 6; k++) t[k] = sa[k] + sb[k] + (ra[k] + rb[k]) * fn;
+          for (int k = 0; k < 6; k++)
+            t[k] = A[PK_S[k]] + B[PK_S[k]] + (A[PK_R[k]] + B[PK_R[k]]) * fn;
           t[0] -= pv;
           t[1] -= pv;
           t[2] -= pv;
@@ -468,12 +510,12 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
-      if (!correct) drho[i] += mj * vdotr * F;
+      if (!corr) drho[i] += mj * vdotr * F;
       if (pair_j || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
-        if (!correct) drho[j] += mi * vdotr * F;
+        if (!corr) drho[j] += mi * vdotr * F;
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
     }
@@ -758,25 +800,28 @@ void PairSPHRockDamage::init_style()
                "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   neighbor->add_request(this);
 
-  // Courant limit 0.25 h / c_p for the rock types in use
+  // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use. Measured on the
+  // oscillating plate (bench/stability_map.py, docs/speed_accuracy.md): at h = 1.2 dp runs hold
+  // at 0.25 h/c_p and diverge at 0.3; at h = 1.5 dp they diverge at 0.25 h/c_p and hold at 0.2,
+  // i.e. the step is set by the spacing, 0.3 dp/c_p, once h exceeds 1.2 dp
   double dtmax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
-        const double dt = 0.25 * h[i][j] / MAX(cp[i], cp[j]);
+        const double dt = MIN(0.25 * h[i][j], 0.3 * dp[i][j]) / MAX(cp[i], cp[j]);
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(
         lmp,
         "  sph/rock-damage: kernel {}, artificial stress eps {} n {} ({}), {} velocity "
-        "gradient; {} strain; Courant limit 0.25 h/c_p = {:.6g} s\n",
+        "gradient; {} strain; Courant limit min(0.25 h, 0.3 dp)/c_p = {:.6g} s\n",
         kernel_name(kernel), art_eps, art_n, art_form == ART_EXCESS ? "excess" : "monaghan",
         correct ? "corrected" : "standard", domain->dimension == 2 ? "plane" : "3D", dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/rock-damage: timestep {} s exceeds the Courant limit "
-                     "0.25 h/c_p = {:.6g} s",
+                     "min(0.25 h, 0.3 dp)/c_p = {:.6g} s",
                      update->dt, dtmax);
   }
 }
@@ -919,4 +964,6 @@ void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
 }
 
 double PairSPHRockDamage::memory_usage()
-{ return (double) nmax * (NACC + 31.0) * sizeof(double) + (double) maxpairs * sizeof(RockPair); }
+{
+  return (double) nmax * (NACC + 20.0 + PK) * sizeof(double) + (double) maxpairs * sizeof(RockPair);
+}

@@ -13,6 +13,8 @@ PairStyle(sph/rock-damage,PairSPHRockDamage);
 
 #include "pair.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairSPHRockDamage : public Pair {
@@ -58,17 +60,28 @@ class PairSPHRockDamage : public Pair {
   double **acc;       // pass-1 sums (reverse-communicated): L raw (0-8), A (9-14), smoothed
                       // Cauchy stress (15-20) and its Shepard weight (21)
   double **cauchy;    // Cauchy stress -P I + S (6: xx yy zz xy xz yz), local and ghost
-  double **srho;      // cauchy / rho^2
-  double **rart;      // artificial stress R (6) of local and ghost atoms
+  // pass-2 record per local and ghost rock particle: sigma/rho^2 (S), artificial stress R and
+  // the correction B (each xx yy zz xy xz yz, slots PK_S/PK_R/PK_B: the 2D components first),
+  // velocity, density, mass
+  enum { P_SXX, P_SYY, P_SXY, P_RXX, P_RYY, P_RXY, P_BXX, P_BYY, P_BXY, P_VX, P_VY, P_RHO, P_M,
+         P_VZ, P_SZZ, P_SXZ, P_SYZ, P_RZZ, P_RXZ, P_RYZ, P_BZZ, P_BXZ, P_BYZ, PK };
+  static constexpr int PK_S[6] = {P_SXX, P_SYY, P_SZZ, P_SXY, P_SXZ, P_SYZ};
+  static constexpr int PK_R[6] = {P_RXX, P_RYY, P_RZZ, P_RXY, P_RXZ, P_RYZ};
+  static constexpr int PK_B[6] = {P_BXX, P_BYY, P_BZZ, P_BXY, P_BXZ, P_BYZ};
+  double **pk;
+  struct TypePair {
+    double h, b1, b2, cbar, iwdp;
+  };
+  std::vector<TypePair> tpair;
   double **ssm;       // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
   double *vol;        // m / rho
   double **bcorr;     // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
   int commflag;
   int smooth_wanted;    // 1: accumulate the smoothed stress (fix cdsph/fracture smooth yes)
 
-  struct RockPair {
+  struct RockPair {    // 48 bytes: |d|^2 is recomputed where it is needed (pass 2, rarely)
     int i, j;
-    double d[3], rsq, w, F;
+    double d[3], w, F;
   };
   RockPair *pairs;
   int npairs, maxpairs;
