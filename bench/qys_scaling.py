@@ -31,7 +31,7 @@ sys.path.insert(0, str(ROOT / "python"))
 from cdsph import io  # noqa: E402
 
 QYS = ROOT / "lammps-inputs" / "qys"
-LMP = ROOT / "build" / "lmp"
+LMP = Path(os.environ.get("CDSPH_LMP", ROOT / "build" / "lmp"))    # CDSPH_LMP: another build
 _MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
 
 

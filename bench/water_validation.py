@@ -3,7 +3,7 @@
 
     .venv/bin/python bench/water_validation.py [--fine] [--np 1]
 
-Runs the hydrostatic column at three spacings and the dam break at two (three with --fine),
+Runs the hydrostatic column at four spacings and the dam break at two (three with --fine),
 ours and stock, and writes docs/figures/*.png and docs/figures/water_validation.json; prints a
 Markdown table. Takes about 5 minutes on 2 cores (about 15 more with --fine).
 """
@@ -28,6 +28,7 @@ import numpy as np  # noqa: E402
 from cdsph import io, metrics, plots, reference  # noqa: E402
 
 DECKS = ROOT / "lammps-inputs" / "benchmarks"
+HYDRO_DX = (0.1, 1 / 15, 0.04, 0.02)      # spacings that divide the 1 m column (the deck checks)
 FIG = ROOT / "docs" / "figures"
 A = 0.146
 G = 9.81
@@ -58,7 +59,7 @@ def main():
         # ---------------------------------------------------------------- hydrostatic
         hydro_tabs = {}
         for method, deck in [("ours", "hydrostatic.in"), ("stock", "hydrostatic_stock.in")]:
-            for dx in (0.08, 0.04, 0.02):
+            for dx in HYDRO_DX:
                 w = tmp / f"h_{method}_{dx}"
                 wall = run(deck, {"dx": dx, "out": w / "h"}, w, args.np)
                 tab = io.read_dat(w / "h.dat")
@@ -75,8 +76,8 @@ def main():
                                                          2 * dx, x=fr["x"][wat], walls=(0, 1, 0))
                 res["hydrostatic"].append(row)
                 hydro_tabs[(method, dx)] = (tab, fr)
-        t_o, f_o = hydro_tabs[("ours", 0.04)]
-        t_s, f_s = hydro_tabs[("stock", 0.04)]
+        t_o, f_o = hydro_tabs[("ours", HYDRO_DX[1])]       # the deck default, 1/15 m
+        t_s, f_s = hydro_tabs[("stock", HYDRO_DX[1])]
         plots.hydrostatic(t_o, FIG / "hydrostatic.png", t_s,
                           dumps=[(f_o, "sph/fluid-lj"), (f_s, "stock sph/taitwater")],
                           params={"rho0": 1000.0, "c0": 40.0, "surface": t_o.header_value("Hc")})

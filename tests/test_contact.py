@@ -25,10 +25,12 @@ def slide_run(tmp_path_factory):
 
 
 def test_sliding_velocity_is_coulomb(slide_run):
-    """Default deck: 0.1 m gypsum block, 60 degrees, mu 0.2, 0.3 s (0.34 m of travel).
+    """Default deck: 0.1 m gypsum block, 60 degrees, mu 0.2, 0.3 s (0.34 m of travel), dx = 1 cm
+    (side/10, the coarsest spacing that meets both bounds: docs/speed_accuracy.md).
     Coulomb: v = g (sin 60 - 0.2 cos 60) t = 7.515 t. Issue 4's target: within 1% while sliding.
-    Measured: fitted acceleration -0.25%, max |v - a t|/(a t) 0.43% from t = 0.05 s (before that
-    the block is still settling onto its contact springs, 0.05 s is 150 contact periods)."""
+    Measured: fitted acceleration -0.29%, max |v - a t|/(a t) 0.54% from t = 0.05 s (before that
+    the block is still settling onto its contact springs, 0.05 s is 150 contact periods); at
+    dx = 5 mm -0.25% and 0.43%."""
     s = contact.slide(slide_run, 60.0, 0.2, t_min=0.05)
     assert abs(s.acceleration_error) < 0.01, s
     assert s.max_rel_error < 0.01, s
@@ -209,7 +211,8 @@ def test_restart_mid_stick_continues(tmp_path):
         "run             ${nsteps}\n", f"run             ${{nsteps}}\nrun             {nfull} upto\n")
     (BENCH / "_two_runs.in").write_text(deck)
     try:
-        run_lmp(None, tmp_path / "two", stdin="variable angle index 8.0\nvariable damp index 0.3\n"
+        run_lmp(None, tmp_path / "two", stdin="variable dx index 0.005\n"
+                "variable angle index 8.0\nvariable damp index 0.3\n"
                 f"variable out index {tmp_path / 'two'}\nvariable t_end index 0.05\n"
                 "variable write_dump index 1\ninclude _two_runs.in\n")
     finally:

@@ -20,6 +20,10 @@ variable        cfl index 0.125                   # Courant number on h (0.2 div
 variable        dt equal ${cfl}*${h}/${c0}
 variable        nsteps equal round(${t_end}/${dt})
 
+# dx must divide the depth and the width: a lattice that does not fit leaves the column short
+# of its reference mass (dx = 0.08 m, 12.5 rows: +6.5% at the bottom probe)
+if "$(abs(round(v_H/v_dx)*v_dx-v_H)) > $(1e-6*v_H) || $(abs(round(v_W/v_dx)*v_dx-v_W)) > $(1e-6*v_W)" then &
+  "print 'ERROR: hydrostatic deck: dx = ${dx} must divide the depth H = ${H} m and the width W = ${W} m (1/n m)'" "quit 1"
 variable        lo equal -4*${dx}
 variable        xhi equal ${W}+4*${dx}
 variable        yhi equal ${H}+6*${dx}

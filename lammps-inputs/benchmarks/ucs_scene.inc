@@ -55,7 +55,8 @@ set             type 1 sph/rho ${rho0}
 set             type 1 d_rho0 ${rho0}
 set             type 1 d_wfac 1.0
 
-pair_style      sph/rock-damage kernel ${kernel} artstress 0.3 4
+variable        art_eps index 0.3                 # Monaghan artificial stress (0: off; bench/speed_accuracy.py)
+pair_style      sph/rock-damage kernel ${kernel} artstress ${art_eps} 4
 pair_coeff      * * ${rho0} ${E} ${nu} ${h} beta1 1 beta2 2 dp ${dx}
 fix             integrate all cdsph/integrate
 variable        platen index free                 # free: frictionless platens; fixed: bonded
