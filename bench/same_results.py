@@ -2,10 +2,10 @@
 """Does an optimised build give the same answers? Run a set of decks with two LAMMPS binaries and
 compare their monitor tables row for row, bit for bit.
 
-    .venv/bin/python bench/same_results.py --old /tmp/old/build/lmp [--new build/lmp]
+    .venv/bin/python bench/same_results.py --old OLD/build/lmp [--new build/lmp]
 
-An old binary: ``git worktree add /tmp/old <rev>``, ``cmake -S /tmp/old -B /tmp/old/build -G Ninja
--DLAMMPS_SOURCE_DIR=<lammps>`` and ``ninja -C /tmp/old/build lmp`` (its RUNPATH finds its own
+An old binary: ``git worktree add OLD <rev>``, ``cmake -S OLD -B OLD/build -G Ninja
+-DLAMMPS_SOURCE_DIR=<lammps>`` and ``ninja -C OLD/build lmp`` (its RUNPATH finds its own
 liblammps). The decks cover the rock pair in 2D with the corrected and the standard gradient,
 Monaghan and excess artificial stress, the hybrid rock + contact + water QYS step and the water
 alone. Prints, per deck, 'identical' or the largest difference, and the ratio of loop times

@@ -2,7 +2,7 @@
 """Speed against accuracy: error against cost for each benchmark scene, ours and stock together.
 
     .venv/bin/python bench/speed_accuracy.py [--scenes dam_break hydrostatic ucs sliding qys]
-        [--fine] [--jobs 1] [--figures docs/figures] [--work /tmp/speed_accuracy]
+        [--fine] [--jobs 1] [--figures docs/figures] [--work <tmp>/speed_accuracy]
 
 For each scene (``cdsph.tradeoff.SCENES``) runs every method variant (kernel cubic/Wendland,
 delta-SPH on/off, artificial stress on/off, the stock LAMMPS twin where there is one) at each
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -37,7 +38,7 @@ def main() -> int:
     ap.add_argument("--tol", type=float, default=0.01,
                     help="convergence: |error change| below this (relative units) on refinement")
     ap.add_argument("--figures", default=str(ROOT / "docs" / "figures"))
-    ap.add_argument("--work", default="/tmp/speed_accuracy")
+    ap.add_argument("--work", default=str(Path(tempfile.gettempdir()) / "speed_accuracy"))
     ap.add_argument("--replot", action="store_true",
                     help="no runs: redraw the charts and tables from <figures>/tradeoff.json")
     args = ap.parse_args()

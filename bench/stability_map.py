@@ -2,7 +2,7 @@
 """Stability map: which runs stay stable over Courant number, h/dx and stabilisers, ours and stock.
 
     .venv/bin/python bench/stability_map.py [--scenes water rock] [--courants 0.1 0.15 ...]
-        [--figures docs/figures] [--work /tmp/stability_map] [--jobs 1]
+        [--figures docs/figures] [--work <tmp>/stability_map] [--jobs 1]
 
 water: the hydrostatic column at dx = 0.04 m to 2 s (damped for the first second, then free):
        ours with delta-SPH + alpha 0.02 (default), without delta-SPH, without artificial
@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict
@@ -138,7 +139,7 @@ def main() -> int:
     ap.add_argument("--courants", nargs="+", type=float, default=None,
                     help="default: 0.1 0.15 0.2 0.25 0.3 0.5 0.7 1.0 (rock: up to 0.5)")
     ap.add_argument("--figures", default=str(ROOT / "docs" / "figures"))
-    ap.add_argument("--work", default="/tmp/stability_map")
+    ap.add_argument("--work", default=str(Path(tempfile.gettempdir()) / "stability_map"))
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--replot", action="store_true",
                     help="no runs: redraw the maps from <figures>/stability.json")

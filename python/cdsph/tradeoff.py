@@ -9,7 +9,7 @@ keeps the last ERROR line of its log), and its error. ``bench/speed_accuracy.py`
 the benchmark scenes and charts error against cost; any later deck can add a scene.
 
     from cdsph import tradeoff
-    runs = tradeoff.sweep(tradeoff.SCENES["hydrostatic"], workdir="/tmp/tr")
+    runs = tradeoff.sweep(tradeoff.SCENES["hydrostatic"], workdir="tradeoff_runs")
     print(tradeoff.table(runs))
 """
 
