@@ -138,7 +138,8 @@ def oscillation(time, y, y0: float | None = None) -> Oscillation:
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _lmp() -> str:
+def lmp_binary() -> str:
+    """The LAMMPS binary: $CDSPH_LMP, else the repository's build/lmp, else lmp on the PATH."""
     env = os.environ.get("CDSPH_LMP")
     if env:
         return env
@@ -158,7 +159,7 @@ def run_deck(deck: str | Path, workdir: str | Path, vars: dict, np_: int = 1) ->
     workdir = Path(workdir).resolve()
     workdir.mkdir(parents=True, exist_ok=True)
     out = workdir / "run"
-    cmd = [_lmp(), "-log", str(workdir / "log.lammps"), "-screen", "none", "-in", str(deck)]
+    cmd = [lmp_binary(), "-log", str(workdir / "log.lammps"), "-screen", "none", "-in", str(deck)]
     for k, v in {**vars, "out": out}.items():
         cmd += ["-var", k, str(v)]
     if np_ > 1:

@@ -12,8 +12,8 @@ A run is **stable** when all of these hold (each failure is named in ``Outcome.r
   distance is dx; compression in these scenes shortens it by a few percent (the Tait EOS at Mach
   0.1 allows 1% density change); pairing from the tensile instability pulls particles to a fraction
   of dx. In a breaking wave the particles disorder whatever the method (dam break at t = 0.6 s,
-  ours and stock: median nearest-neighbour distance 0.68 dx, 1% of particles below 0.08 dx), so
-  there the statistic is reported but not judged (``clump=False``).
+  bench/stability_map.py: ours 27-30% of particles closer than 0.5 dx, stock 71-90%), so there
+  the statistic is reported but not judged (``clump=False``).
 
 ``bench/stability_map.py`` drives this for the water (dam break, ours and stock) and the rock
 (oscillating plate, artificial stress on and off).
@@ -22,11 +22,7 @@ A run is **stable** when all of these hold (each failure is named in ``Outcome.r
 from __future__ import annotations
 
 import math
-import os
 import re
-import shutil
-import subprocess
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -83,28 +79,12 @@ def run(deck: str | Path, folder: str | Path, vars_: dict, dx: float, workdir: s
                       f"write_dump all custom {out}.stab.dump id type x y z "
                       f"modify format float %.10g\n")
     log = workdir / f"{tag}.log"
-    from .tradeoff import lammps_errors, lmp_binary
+    from .tradeoff import run_lammps
 
-    cmd = [lmp or lmp_binary(), "-log", str(log), "-screen", "none", "-in", str(driver)]
-    for k, v in {**vars_, "dx": dx, "out": out}.items():
-        cmd += ["-var", k, str(v)]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    for attempt in range(3):
-        t0 = time.perf_counter()
-        try:
-            p = subprocess.run(cmd, cwd=folder, env=env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True, timeout=timeout)
-            rc, text = p.returncode, p.stdout
-        except subprocess.TimeoutExpired:
-            rc, text = -1, f"timed out after {timeout} s"
-        wall = time.perf_counter() - t0
-        # Open MPI's singleton start-up can fail when several start at once (ORTE_ERROR_LOG,
-        # before LAMMPS runs): that is the launcher, not the run; try again
-        if not ("ORTE_ERROR_LOG" in text and not log.exists()):
-            break
-    logtext = log.read_text(errors="replace") if log.exists() else ""
+    run = run_lammps(driver, folder, {**vars_, "dx": dx, "out": out}, log, timeout=timeout,
+                     lmp=lmp)
+    rc, text, wall, logtext, errs = run.rc, run.output, run.wall, run.logtext, run.errors
     warned = warning in logtext
-    errs = lammps_errors(logtext, text)
     reason = ""
     if rc != 0 or errs:
         reason = errs[-1] if errs else f"exit {rc}: {text.strip()[-200:]}"

@@ -188,12 +188,45 @@ def lammps_errors(logtext: str, output: str) -> list[str]:
     return errs
 
 
-def lmp_binary() -> str:
-    env = os.environ.get("CDSPH_LMP")
-    if env:
-        return env
-    cand = ROOT / "build" / "lmp"
-    return str(cand) if cand.exists() else (shutil.which("lmp") or "lmp")
+lmp_binary = rock.lmp_binary
+
+
+@dataclass
+class Launch:
+    """What one LAMMPS process left: exit status, its output, wall time, and its log's text."""
+
+    rc: int
+    output: str
+    wall: float
+    logtext: str
+    errors: list[str]
+
+
+def run_lammps(input_: str | Path, folder: str | Path, vars_: dict, log: Path, np_: int = 1,
+               timeout: float | None = None, lmp: str | None = None) -> Launch:
+    """Run ``lmp -in input_`` from ``folder`` (so that a deck's includes resolve) with ``-var``
+    overrides, its log in ``log`` and no screen output, under mpirun for ``np_`` > 1. A start-up
+    failure of Open MPI's singleton launcher (ORTE_ERROR_LOG before LAMMPS wrote a log, seen when
+    several start at once) is the launcher's, not the run's: tried again, up to three times."""
+    cmd = [lmp or lmp_binary(), "-log", str(log), "-screen", "none", "-in", str(input_)]
+    for k, v in vars_.items():
+        cmd += ["-var", k, str(v)]
+    if np_ > 1:
+        cmd = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(np_)] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        try:
+            p = subprocess.run(cmd, cwd=folder, env=env, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, timeout=timeout)
+            rc, text = p.returncode, p.stdout
+        except subprocess.TimeoutExpired:
+            rc, text = -1, f"timed out after {timeout} s"
+        wall = time.perf_counter() - t0
+        if not ("ORTE_ERROR_LOG" in text and not log.exists()):
+            break
+    logtext = log.read_text(errors="replace") if log.exists() else ""
+    return Launch(rc, text, wall, logtext, lammps_errors(logtext, text))
 
 
 def run_one(scene: Scene, variant: Variant, dx: float, workdir: str | Path, np_: int = 1,
@@ -205,22 +238,8 @@ def run_one(scene: Scene, variant: Variant, dx: float, workdir: str | Path, np_:
     out = workdir / tag
     log = workdir / f"{tag}.log"
     vars_ = {**scene.common, **variant.vars, **(extra or {}), "dx": dx, "out": out}
-    cmd = [lmp_binary(), "-log", str(log), "-screen", "none", "-in", variant.deck]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(np_)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    t0 = time.perf_counter()
-    try:
-        p = subprocess.run(cmd, cwd=scene.folder, env=env, stdout=subprocess.PIPE,
-                           stderr=subprocess.STDOUT, text=True, timeout=timeout)
-        rc, text = p.returncode, p.stdout
-    except subprocess.TimeoutExpired:
-        rc, text = -1, f"timed out after {timeout} s"
-    wall = time.perf_counter() - t0
-    logtext = log.read_text(errors="replace") if log.exists() else ""
-    errs = lammps_errors(logtext, text)
+    run = run_lammps(variant.deck, scene.folder, vars_, log, np_=np_, timeout=timeout)
+    rc, text, wall, errs = run.rc, run.output, run.wall, run.errors
     message = errs[-1] if errs else ("" if rc == 0 else text.strip()[-300:])
     lg = io.read_log(log) if log.exists() else None
     loop = sum(lg.loop_times) if lg else float("nan")
