@@ -23,28 +23,44 @@
 using namespace LAMMPS_NS;
 
 static Pair *fluid_lj_creator(LAMMPS *lmp)
-{ return new PairSPHFluidLJ(lmp); }
+{
+  return new PairSPHFluidLJ(lmp);
+}
 
 static Pair *rock_damage_creator(LAMMPS *lmp)
-{ return new PairSPHRockDamage(lmp); }
+{
+  return new PairSPHRockDamage(lmp);
+}
 
 static Pair *dp_contact_creator(LAMMPS *lmp)
-{ return new PairSPHDPContact(lmp); }
+{
+  return new PairSPHDPContact(lmp);
+}
 
 static Fix *integrate_creator(LAMMPS *lmp, int argc, char **argv)
-{ return new FixCDSPHIntegrate(lmp, argc, argv); }
+{
+  return new FixCDSPHIntegrate(lmp, argc, argv);
+}
 
 static Fix *fracture_creator(LAMMPS *lmp, int argc, char **argv)
-{ return new FixCDSPHFracture(lmp, argc, argv); }
+{
+  return new FixCDSPHFracture(lmp, argc, argv);
+}
 
 static Fix *eps_creator(LAMMPS *lmp, int argc, char **argv)
-{ return new FixCDSPHEPS(lmp, argc, argv); }
+{
+  return new FixCDSPHEPS(lmp, argc, argv);
+}
 
 static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
-{ return new FixCDSPHLoad(lmp, argc, argv); }
+{
+  return new FixCDSPHLoad(lmp, argc, argv);
+}
 
 static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
-{ return new ComputeSPHProbe(lmp, argc, argv); }
+{
+  return new ComputeSPHProbe(lmp, argc, argv);
+}
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {

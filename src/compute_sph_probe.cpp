@@ -14,7 +14,7 @@
 #include "compute_sph_probe.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_util.h"
 #include "domain.h"
 #include "error.h"
 #include "update.h"
@@ -61,7 +61,9 @@ ComputeSPHProbe::ComputeSPHProbe(LAMMPS *lmp, int narg, char **arg) : Compute(lm
 }
 
 ComputeSPHProbe::~ComputeSPHProbe()
-{ delete[] vector; }
+{
+  delete[] vector;
+}
 
 void ComputeSPHProbe::compute_vector()
 {

@@ -34,7 +34,7 @@
 
 #include "atom.h"
 #include "atom_vec.h"
-#include "cdsph_kernel.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -43,6 +43,8 @@
 #include "memory.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "pair_sph_fluid_lj.h"
+#include "pair_sph_rock_damage.h"
 #include "region.h"
 #include "update.h"
 
@@ -60,7 +62,9 @@ enum { SETUP_W, TIME_W };
 enum { SEGMENT, POLYLINE, CIRCLE, ARC, DISC, POLYGON, LAYERS };
 
 static const char *action_name(int a)
-{ return a == DP_A ? "dp" : (a == TYPE_A ? "type" : (a == WATER_A ? "water" : "delete")); }
+{
+  return a == DP_A ? "dp" : (a == TYPE_A ? "type" : (a == WATER_A ? "water" : "delete"));
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -275,7 +279,9 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
 FixCDSPHEPS::~FixCDSPHEPS() = default;
 
 int FixCDSPHEPS::setmask()
-{ return PRE_EXCHANGE | END_OF_STEP; }
+{
+  return PRE_EXCHANGE | END_OF_STEP;
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -294,14 +300,11 @@ void FixCDSPHEPS::init()
     error->all(FLERR, "Fix cdsph/eps water requires atom_style sph (per-atom rho)");
 
   // search radius: h of the rock (or water) pair style unless given
+  auto rockp = dynamic_cast<PairSPHRockDamage *>(force->pair_match("^sph/rock-damage", 0));
+  auto fluid = dynamic_cast<PairSPHFluidLJ *>(force->pair_match("^sph/fluid-lj", 0));
   if (radius < 0.0) {
-    Pair *p = force->pair_match("^sph/rock-damage", 0);
-    if (!p) p = force->pair_match("^sph/fluid-lj", 0);
-    int dim = 0;
-    auto hh = p ? (double **) p->extract("h", dim) : nullptr;
-    double hmax = 0.0;
-    if (hh && dim == 2)
-      for (int i = 1; i <= atom->ntypes; i++) hmax = MAX(hmax, hh[i][i]);
+    double hmax = rockp ? rockp->max_smoothing_length() : 0.0;
+    if (hmax <= 0.0 && fluid) hmax = fluid->max_smoothing_length();
     if (hmax <= 0.0)
       error->all(FLERR,
                  "Fix cdsph/eps {}: give 'radius R': no pair style sph/rock-damage or "
@@ -312,24 +315,22 @@ void FixCDSPHEPS::init()
 
   // density of the new water from the Tait EOS of pair sph/fluid-lj for its type
   if (action == WATER_A) {
-    Pair *p = force->pair_match("^sph/fluid-lj", 0);
-    int dim = 0;
-    auto r0 = p ? (double *) p->extract("rho0", dim) : nullptr;
-    auto cc = p ? (double *) p->extract("c0", dim) : nullptr;
-    if (!r0 || !cc || r0[newtype] <= 0.0 || cc[newtype] <= 0.0)
+    double r0 = 0.0, B = 0.0;
+    if (!fluid || !fluid->water_type(newtype, r0, B))
       error->all(FLERR,
                  "Fix cdsph/eps water: type {} needs rho0 and c0 from a pair_coeff of pair "
                  "style sph/fluid-lj",
                  newtype);
-    const double B = cc[newtype] * cc[newtype] * r0[newtype] / 7.0;
-    water_rho = tait_density(pressure, r0[newtype], B);
+    water_rho = tait_density(pressure, r0, B);
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixCDSPHEPS::now() const
-{ return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt; }
+{
+  return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt;
+}
 
 void FixCDSPHEPS::setup_pre_exchange()
 {
@@ -470,7 +471,9 @@ void FixCDSPHEPS::act()
 /* ---------------------------------------------------------------------- */
 
 double FixCDSPHEPS::compute_vector(int n)
-{ return counts[n]; }
+{
+  return counts[n];
+}
 
 void FixCDSPHEPS::write_restart(FILE *fp)
 {

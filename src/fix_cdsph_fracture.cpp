@@ -1,11 +1,13 @@
 /* ----------------------------------------------------------------------
    CDSPH for LAMMPS: fix cdsph/fracture, the fracture switch (paper Eqs. 7-8)
 
-   fix ID group cdsph/fracture strength T c phi sigma_t [strength ...] [weibull m seed]
-                                [switch on|off] [smooth yes|no] [every N]
+   fix ID group cdsph/fracture [criterion NAME] strength T p1 p2 ... [strength ...]
+                                [weibull m seed] [switch on|off] [smooth yes|no] [every N]
 
    After each step every intact rock particle (phase ROCK) of the group is checked with the
-   principal stresses sigma_1 >= sigma_2 >= sigma_3 (tension positive) of sigma = -P I + S:
+   principal stresses sigma_1 >= sigma_2 >= sigma_3 (tension positive) of sigma = -P I + S by
+   the strength criterion (cdsph_strength.h; default mohr-coulomb with the parameters c phi
+   sigma_t):
      tension cut-off   sigma_1 >= w sigma_t                                  -> tensile crack
      Mohr-Coulomb      -sigma_3 >= -sigma_1 N + 2 w c sqrt(N), N = (1 + sin phi)/(1 - sin phi)
                                                                             -> shear crack
@@ -21,14 +23,13 @@
 #include "fix_cdsph_fracture.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_rock_terms.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
-#include "math_const.h"
-#include "math_eigen.h"
 #include "memory.h"
-#include "pair.h"
+#include "pair_sph_rock_damage.h"
 #include "update.h"
 
 #include <cmath>
@@ -43,48 +44,51 @@ using namespace CDSPH;
 
 FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), strength_on(1), smooth(0), rock(nullptr), weibull_flag(0), seed(0),
-    wm(0.0), phase_index(-1), crack_index(-1), wfac_index(-1), s_index(-1), K(nullptr),
-    rho0(nullptr)
+    wm(0.0), phase_index(-1), crack_index(-1), wfac_index(-1), s_index(-1)
 {
   const int n = atom->ntypes;
-  memory->create(cohesion, n + 1, "cdsph/fracture:cohesion");
-  memory->create(phi, n + 1, "cdsph/fracture:phi");
-  memory->create(tension, n + 1, "cdsph/fracture:tension");
   memory->create(typeset, n + 1, "cdsph/fracture:typeset");
-  for (int i = 0; i <= n; i++) {
-    cohesion[i] = phi[i] = tension[i] = -1.0;
-    typeset[i] = 0;
-  }
+  for (int i = 0; i <= n; i++) typeset[i] = 0;
   count[0] = count[1] = 0;
   nevery = 1;
 
+  // the criterion first: it says how many parameters 'strength' takes
+  std::string cname = "mohr-coulomb";
+  for (int iarg = 3; iarg + 1 < narg; iarg++)
+    if (strcmp(arg[iarg], "criterion") == 0) cname = arg[iarg + 1];
+  criterion = make_strength_criterion(cname);
+  if (!criterion)
+    error->all(FLERR, "Fix cdsph/fracture criterion: unknown criterion '{}', expected one of: {}",
+               cname, utils::join_words(strength_criterion_names(), ", "));
+  criterion->resize(n);
+  const auto pnames = criterion->parameters();
+  const int np = (int) pnames.size();
+
   int iarg = 3;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "strength") == 0) {
-      if (iarg + 5 > narg)
-        utils::missing_cmd_args(FLERR, "fix cdsph/fracture strength (type c phi sigma_t)", error);
+    if (strcmp(arg[iarg], "criterion") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/fracture criterion", error);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "strength") == 0) {
+      if (iarg + 2 + np > narg)
+        utils::missing_cmd_args(FLERR,
+                                fmt::format("fix cdsph/fracture strength (type, then {}: {})",
+                                            cname, utils::join_words(pnames, ", ")),
+                                error);
       int lo, hi;
       utils::bounds(FLERR, arg[iarg + 1], 1, n, lo, hi, error);
-      const double c = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      const double p = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      const double t = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
-      if (c < 0.0)
-        error->all(FLERR, "Fix cdsph/fracture strength: cohesion must be >= 0 (Pa), got {}",
-                   arg[iarg + 2]);
-      if (p < 0.0 || p >= 90.0)
-        error->all(FLERR,
-                   "Fix cdsph/fracture strength: friction angle must be in [0, 90) degrees, got {}",
-                   arg[iarg + 3]);
-      if (t < 0.0)
-        error->all(FLERR, "Fix cdsph/fracture strength: tensile strength must be >= 0 (Pa), got {}",
-                   arg[iarg + 4]);
+      std::vector<double> p(np);
+      for (int k = 0; k < np; k++) p[k] = utils::numeric(FLERR, arg[iarg + 2 + k], false, lmp);
       for (int i = lo; i <= hi; i++) {
-        cohesion[i] = c;
-        phi[i] = p * MathConst::MY_PI / 180.0;
-        tension[i] = t;
+        const std::string bad = criterion->set(i, p.data());
+        if (!bad.empty())
+          error->all(FLERR, "Fix cdsph/fracture strength ({}): {}, got {} {}", cname, bad,
+                     arg[iarg + 1],
+                     utils::join_words(
+                         std::vector<std::string>(arg + iarg + 2, arg + iarg + 2 + np), " "));
         typeset[i] = 1;
       }
-      iarg += 5;
+      iarg += 2 + np;
     } else if (strcmp(arg[iarg], "weibull") == 0) {
       if (iarg + 3 > narg)
         utils::missing_cmd_args(FLERR, "fix cdsph/fracture weibull (m seed)", error);
@@ -114,14 +118,15 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else
       error->all(FLERR,
-                 "Fix cdsph/fracture: unknown keyword '{}', expected strength, weibull, switch, "
-                 "smooth or every",
+                 "Fix cdsph/fracture: unknown keyword '{}', expected criterion, strength, weibull, "
+                 "switch, smooth or every",
                  arg[iarg]);
   }
   int any = 0;
   for (int i = 1; i <= n; i++) any |= typeset[i];
   if (!any)
-    error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'");
+    error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type {}' ({})",
+               utils::join_words(pnames, " "), cname);
 
   vector_flag = 1;
   size_vector = 2;
@@ -134,14 +139,13 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
 
 FixCDSPHFracture::~FixCDSPHFracture()
 {
-  memory->destroy(cohesion);
-  memory->destroy(phi);
-  memory->destroy(tension);
   memory->destroy(typeset);
 }
 
 int FixCDSPHFracture::setmask()
-{ return END_OF_STEP; }
+{
+  return END_OF_STEP;
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -156,12 +160,9 @@ void FixCDSPHFracture::init()
     error->all(FLERR,
                "Fix cdsph/fracture requires the per-atom array 'S' of 6 columns: include "
                "lammps-inputs/cdsph_state.inc");
-  rock = force->pair_match("sph/rock-damage", 0, 0);
+  rock = dynamic_cast<PairSPHRockDamage *>(force->pair_match("sph/rock-damage", 0, 0));
   if (!rock) error->all(FLERR, "Fix cdsph/fracture requires pair style sph/rock-damage");
-  int dim = 0;
-  K = (double *) rock->extract("K", dim);
-  rho0 = (double *) rock->extract("rho0", dim);
-  if (smooth) *((int *) rock->extract("smooth_request", dim)) = 1;
+  if (smooth) rock->request_smoothed_stress();
 }
 
 /* ----------------------------------------------------------------------
@@ -191,17 +192,8 @@ void FixCDSPHFracture::setup(int /*vflag*/)
 }
 
 void FixCDSPHFracture::end_of_step()
-{ check(); }
-
-/* ----------------------------------------------------------------------
-   principal stresses (tension positive) in descending order
-------------------------------------------------------------------------- */
-
-void FixCDSPHFracture::principal(const double *s, double p, double *ev)
 {
-  double m[3][3] = {{s[0] - p, s[3], s[4]}, {s[3], s[1] - p, s[5]}, {s[4], s[5], s[2] - p}};
-  double evec[3][3];
-  MathEigen::jacobi3(m, ev, evec, -1);    // -1: decreasing order
+  check();
 }
 
 int FixCDSPHFracture::check()
@@ -215,11 +207,7 @@ int FixCDSPHFracture::check()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  double **ssm = nullptr;
-  if (smooth) {
-    int ncol = 0;
-    ssm = (double **) rock->extract_peratom("sigma_smooth", ncol);
-  }
+  double **ssm = smooth ? rock->smoothed_stress() : nullptr;
   int changed = 0;
   if (strength_on) {
     for (int i = 0; i < nlocal; i++) {
@@ -228,18 +216,11 @@ int FixCDSPHFracture::check()
       if (!typeset[t]) continue;
       double ev[3];
       if (ssm)
-        principal(ssm[i], 0.0, ev);    // already sigma = -P I + S, kernel-smoothed
+        principal_stresses(ssm[i], 0.0, ev);    // already sigma = -P I + S, kernel-smoothed
       else
-        principal(S[i], K[t] * (rho[i] / rho0[t] - 1.0), ev);
-      const double w = wfac[i];
-      int fail = 0;
-      if (ev[0] >= w * tension[t])
-        fail = 1;
-      else {
-        const double sp = sin(phi[t]);
-        const double nphi = (1.0 + sp) / (1.0 - sp);
-        if (-ev[2] >= -ev[0] * nphi + 2.0 * w * cohesion[t] * sqrt(nphi)) fail = 2;
-      }
+        principal_stresses(
+            S[i], rock_pressure(rock->bulk_modulus(t), rho[i], rock->reference_density(t)), ev);
+      const int fail = criterion->test(t, ev, wfac[i]);
       if (fail) {
         phase[i] = DP;
         crack[i] = fail;
@@ -271,10 +252,14 @@ int FixCDSPHFracture::modify_param(int narg, char **arg)
 }
 
 double FixCDSPHFracture::compute_vector(int n)
-{ return (double) count[n]; }
+{
+  return (double) count[n];
+}
 
 double FixCDSPHFracture::compute_scalar()
-{ return (double) (count[0] + count[1]); }
+{
+  return (double) (count[0] + count[1]);
+}
 
 int FixCDSPHFracture::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {

@@ -11,7 +11,10 @@ FixStyle(cdsph/fracture,FixCDSPHFracture);
 #ifndef LMP_FIX_CDSPH_FRACTURE_H
 #define LMP_FIX_CDSPH_FRACTURE_H
 
+#include "cdsph_strength.h"
 #include "fix.h"
+
+#include <memory>
 
 namespace LAMMPS_NS {
 
@@ -29,22 +32,19 @@ class FixCDSPHFracture : public Fix {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
 
-  // principal stresses (tension positive, descending) of sigma = -P I + S
-  static void principal(const double *s, double p, double *ev);
   // Weibull factor of an atom: the same on any number of ranks
   static double weibull(int seed, tagint id, double m);
 
  private:
-  double *cohesion, *phi, *tension;    // per type; < 0: not set (type never fails)
-  int *typeset;
+  std::unique_ptr<CDSPH::StrengthCriterion> criterion;    // from cdsph_strength.h's registry
+  int *typeset;    // types with strength parameters (others never fail)
   int strength_on;
   int smooth;    // test the kernel-smoothed stress of the rock pair style
-  class Pair *rock;
+  class PairSPHRockDamage *rock;
   int weibull_flag, seed;
   double wm;
   int phase_index, crack_index, wfac_index, s_index;
-  double *K, *rho0;    // from the rock pair style
-  bigint count[2];     // tensile, shear (cumulative over the run history)
+  bigint count[2];    // tensile, shear (cumulative over the run history)
 
   int check();
 };

@@ -14,7 +14,8 @@
 #include "fix_cdsph_integrate.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_interface.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -25,6 +26,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -34,7 +36,7 @@ using namespace CDSPH;
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0),
-    c0(nullptr), check_every(1), fluid(nullptr), vest_ready(0)
+    check_every(1), fluid(nullptr), vest_ready(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
@@ -99,15 +101,21 @@ void FixCDSPHIntegrate::init()
 
   fluid = dynamic_cast<PairSPHFluidLJ *>(force->pair_match("sph/fluid-lj", 0, 0));
 
-  c0 = nullptr;
-  if (vmax_mode == 1 && force->pair) {
-    int dim = 0;
-    c0 = (double *) force->pair->extract("c0", dim);
-    if (dim != 1) c0 = nullptr;
-    if (!c0 && comm->me == 0)
+  // sound speed of each phase and type from the CDSPH pair styles in use (also under hybrid)
+  const int nt = atom->ntypes;
+  cmax.assign((size_t) NPHASE * (nt + 1), 0.0);
+  if (vmax_mode == 1) {
+    const auto styles = physics_styles(force);
+    bool any = false;
+    for (int p = 0; p < NPHASE; p++)
+      for (int t = 1; t <= nt; t++) {
+        cmax[(size_t) p * (nt + 1) + t] = CDSPH::sound_speed(styles, p, t);
+        any = any || cmax[(size_t) p * (nt + 1) + t] > 0.0;
+      }
+    if (!any && comm->me == 0)
       error->warning(FLERR,
-                     "Fix cdsph/integrate: the pair style gives no per-type sound speed c0, so the "
-                     "speed check is off (use 'vmax V' to set one)");
+                     "Fix cdsph/integrate: no CDSPH pair style gives a sound speed, so the speed "
+                     "check is off (use 'vmax V' to set one)");
   }
 }
 
@@ -124,7 +132,9 @@ void FixCDSPHIntegrate::write_restart(FILE *fp)
 }
 
 void FixCDSPHIntegrate::restart(char *)
-{ vest_ready = 1; }
+{
+  vest_ready = 1;
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -255,27 +265,42 @@ void FixCDSPHIntegrate::check_state()
   const tagint *tag = atom->tag;
   const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
+  const int nt1 = atom->ntypes + 1;
 
-  for (int i = 0; i < nlocal; i++) {
+  // the first offending atom of this rank, if any
+  std::string msg;
+  for (int i = 0; i < nlocal && msg.empty(); i++) {
     if (!(mask[i] & groupbit)) continue;
     const double vsq = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
     const bool finite = std::isfinite(x[i][0]) && std::isfinite(x[i][1]) &&
         std::isfinite(x[i][2]) && std::isfinite(vsq) && std::isfinite(rho[i]) && rho[i] > 0.0;
-    if (!finite)
-      error->one(FLERR,
-                 "Fix cdsph/integrate: the run is diverging at step {}: atom {} (type {}, {}) at "
-                 "({:.6g}, {:.6g}, {:.6g}) has non-finite or non-positive state (rho {:.6g}, "
-                 "|v| {:.6g}); reduce the timestep",
-                 update->ntimestep, tag[i], type[i], phase_name(phase[i]), x[i][0], x[i][1],
-                 x[i][2], rho[i], sqrt(vsq));
-    if (vmax_mode == 0 || phase[i] == BOUNDARY) continue;
-    const double vmax = (vmax_mode == 2) ? vmax_user : (c0 ? c0[type[i]] : -1.0);
+    auto who = [&]() {
+      return fmt::format("atom {} (type {}, {}) at ({:.6g}, {:.6g}, {:.6g})", tag[i], type[i],
+                         phase_name(phase[i]), x[i][0], x[i][1], x[i][2]);
+    };
+    if (!finite) {
+      msg = fmt::format("{} has non-finite or non-positive state (rho {:.6g}, |v| {:.6g}); "
+                        "reduce the timestep",
+                        who(), rho[i], sqrt(vsq));
+      continue;
+    }
+    if (vmax_mode == 0 || phase[i] == BOUNDARY || !valid_phase(phase[i])) continue;
+    const double vmax = (vmax_mode == 2) ? vmax_user : cmax[(size_t) phase[i] * nt1 + type[i]];
     if (vmax > 0.0 && vsq > vmax * vmax)
-      error->one(FLERR,
-                 "Fix cdsph/integrate: the run is diverging at step {}: atom {} (type {}, {}) at "
-                 "({:.6g}, {:.6g}, {:.6g}) moves at {:.6g} m/s, above the sound speed {:.6g} m/s; "
-                 "reduce the timestep or raise c0",
-                 update->ntimestep, tag[i], type[i], phase_name(phase[i]), x[i][0], x[i][1],
-                 x[i][2], sqrt(vsq), vmax);
+      msg = fmt::format("{} moves at {:.6g} m/s, above the sound speed {:.6g} m/s; reduce the "
+                        "timestep or raise c0",
+                        who(), sqrt(vsq), vmax);
   }
+
+  // collectively: the lowest rank with an offender tells, every rank stops with its message
+  const int me = comm->me, nprocs = comm->nprocs;
+  int mine = msg.empty() ? nprocs : me, first = nprocs;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == nprocs) return;
+  int len = (me == first) ? (int) msg.size() : 0;
+  MPI_Bcast(&len, 1, MPI_INT, first, world);
+  msg.resize(len);
+  MPI_Bcast(&msg[0], len, MPI_CHAR, first, world);
+  error->all(FLERR, "Fix cdsph/integrate: the run is diverging at step {}: {}", update->ntimestep,
+             msg);
 }

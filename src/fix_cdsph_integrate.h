@@ -13,6 +13,8 @@ FixStyle(cdsph/integrate,FixCDSPHIntegrate);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixCDSPHIntegrate : public Fix {
@@ -34,7 +36,7 @@ class FixCDSPHIntegrate : public Fix {
   int s_index, ds_index;    // deviatoric stress and its rate (d2_S, d2_dS), -1 if absent
   int vmax_mode;            // 0 = off, 1 = per-type c0 of the pair style, 2 = user value
   double vmax_user;
-  double *c0;    // per-type sound speed from the pair style (vmax_mode 1)
+  std::vector<double> cmax;    // sound speed [phase * (ntypes + 1) + type] (vmax_mode 1)
   int check_every;
   class PairSPHFluidLJ *fluid;    // source of the XSPH correction, if any
   int vest_ready;    // 0 until the first setup (or a restart) has given vest its values

@@ -144,7 +144,9 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
 }
 
 int FixCDSPHLoad::setmask()
-{ return POST_FORCE; }
+{
+  return POST_FORCE;
+}
 
 void FixCDSPHLoad::init()
 {
@@ -152,7 +154,9 @@ void FixCDSPHLoad::init()
 }
 
 void FixCDSPHLoad::setup(int vflag)
-{ post_force(vflag); }
+{
+  post_force(vflag);
+}
 
 void FixCDSPHLoad::post_force(int /*vflag*/)
 {
@@ -203,7 +207,9 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
 }
 
 double FixCDSPHLoad::compute_scalar()
-{ return stress; }
+{
+  return stress;
+}
 
 double FixCDSPHLoad::compute_vector(int n)
 {

@@ -23,7 +23,8 @@
 #include "pair_sph_dp_contact.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_contact.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_dummy.h"
@@ -47,7 +48,8 @@ using namespace CDSPH;
 
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
     Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
-    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0)
+    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
+    dt_limit({0.0, ""})
 {
   single_enable = 0;
   restartinfo = 1;
@@ -163,45 +165,22 @@ void PairSPHDPContact::compute(int eflag, int vflag)
       const double vtx = vx - vn * nx, vty = vy - vn * ny, vtz = vz - vn * nz;
 
       // normal force: spring and optional viscous damping, never attractive
-      double fn = k_n * un;
       const double z = zeta[itype][jtype];
-      if (z > 0.0) {
-        const double mj = rmass ? rmass[j] : mass[jtype];
-        double meff = mi * mj / (mi + mj);
-        if (phase[j] == BOUNDARY) meff = mi;
-        if (pi == BOUNDARY) meff = mj;
-        fn -= 2.0 * z * sqrt(meff * k_n) * vn;
-      }
-      if (fn < 0.0) fn = 0.0;
+      double meff = 0.0;
+      if (z > 0.0)
+        meff =
+            contact_mass(mi, rmass ? rmass[j] : mass[jtype], pi == BOUNDARY, phase[j] == BOUNDARY);
+      const double fn = normal_force(k_n, un, z, meff, vn);
 
-      // shear force: rotate the stored force into the current tangent plane, keep its size
-      const double old = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
-      if (old > 0.0) {
-        const double fsn = fs[0] * nx + fs[1] * ny + fs[2] * nz;
-        fs[0] -= fsn * nx;
-        fs[1] -= fsn * ny;
-        fs[2] -= fsn * nz;
-        const double now = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
-        const double scale = (now > 0.0) ? old / now : 0.0;
-        fs[0] *= scale;
-        fs[1] *= scale;
-        fs[2] *= scale;
-      }
+      // shear force: rotate the stored force into the current tangent plane, keep its size;
+      // the elastic increment; the Coulomb cap (Eq. 13)
+      const double nv[3] = {nx, ny, nz};
+      rotate_shear(fs, nv);
       if (shearupdate) {
-        const double kdt = ks[itype][jtype] * dt;
-        fs[0] -= kdt * vtx;
-        fs[1] -= kdt * vty;
-        fs[2] -= kdt * vtz;
+        const double vt[3] = {vtx, vty, vtz};
+        increment_shear(fs, ks[itype][jtype] * dt, vt);
       }
-      // Coulomb cap (Eq. 13): sliding keeps |F_s| = mu F_n
-      const double cap = mu[itype][jtype] * fn;
-      const double fsmag = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
-      if (fsmag > cap) {
-        const double s = (fsmag > 0.0) ? cap / fsmag : 0.0;
-        fs[0] *= s;
-        fs[1] *= s;
-        fs[2] *= s;
-      }
+      coulomb_cap(fs, mu[itype][jtype] * fn);
 
       const double fx = fn * nx + fs[0];
       const double fy = fn * ny + fs[1];
@@ -362,9 +341,12 @@ void PairSPHDPContact::init_style()
       const double mi = mmin[i], mj = mmin[j];
       if (mi == none && mj == none) continue;
       const double meff = (mi == none) ? mj : (mj == none) ? mi : mi * mj / (mi + mj);
-      const double dt = 0.2 * sqrt(meff / kn[i][j]);
+      const double dt = contact_timestep(meff, kn[i][j]);
       if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
     }
+  dt_limit = {dtmax,
+              fmt::format("sph/dp-contact: contact limit {} sqrt(m_eff/k_n) = {:.6g} s",
+                          CONTACT_STEP_FRACTION, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(
         lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
@@ -394,7 +376,9 @@ double PairSPHDPContact::init_one(int i, int j)
 /* ---------------------------------------------------------------------- */
 
 void PairSPHDPContact::write_restart_settings(FILE *fp)
-{ fwrite(&walls, sizeof(int), 1, fp); }
+{
+  fwrite(&walls, sizeof(int), 1, fp);
+}
 
 void PairSPHDPContact::read_restart_settings(FILE *fp)
 {
@@ -430,4 +414,6 @@ void *PairSPHDPContact::extract(const char *str, int &dim)
 }
 
 double PairSPHDPContact::memory_usage()
-{ return 0.0; }
+{
+  return 0.0;
+}

@@ -11,12 +11,13 @@ PairStyle(sph/dp-contact,PairSPHDPContact);
 #ifndef LMP_PAIR_SPH_DP_CONTACT_H
 #define LMP_PAIR_SPH_DP_CONTACT_H
 
-#include "cdsph_kernel.h"
+#include "cdsph_interface.h"
+#include "cdsph_util.h"
 #include "pair.h"
 
 namespace LAMMPS_NS {
 
-class PairSPHDPContact : public Pair {
+class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
  public:
   PairSPHDPContact(class LAMMPS *);
   ~PairSPHDPContact() override;
@@ -33,6 +34,10 @@ class PairSPHDPContact : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
+  // CDSPH::PhysicsStyle: no sound speed of its own; the contact spring's time step
+  double sound_speed(int, int) const override { return 0.0; }
+  CDSPH::TimestepLimit timestep_limit() const override { return dt_limit; }
+
  protected:
   int walls;    // 1: fixed boundary particles (phase BOUNDARY) are contact partners
   // per type pair: normal and shear stiffness, friction, contact distance (R_i + R_j)/2,
@@ -47,15 +52,9 @@ class PairSPHDPContact : public Pair {
   void allocate();
   // pairs that can touch: anything with a DP, and rock on boundary particles with 'walls yes'
   // (in the header so that the pair loop inlines it: it was a call through the PLT per neighbour);
-  // never water (phases: cdsph_kernel.h)
-  bool eligible(int pi, int pj) const
-  {
-    if (pi == CDSPH::WATER || pj == CDSPH::WATER) return false;
-    if (pi == CDSPH::DP || pj == CDSPH::DP) return true;
-    if (!walls) return false;
-    return (pi == CDSPH::BOUNDARY && pj == CDSPH::ROCK) ||
-        (pi == CDSPH::ROCK && pj == CDSPH::BOUNDARY);
-  }
+  // never water (cdsph_phase.h)
+  bool eligible(int pi, int pj) const { return CDSPH::contact_partners(pi, pj, walls != 0); }
+  CDSPH::TimestepLimit dt_limit;
 };
 
 }    // namespace LAMMPS_NS

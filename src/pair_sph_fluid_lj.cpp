@@ -33,7 +33,8 @@
 #include "pair_sph_fluid_lj.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_fluid_terms.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -47,16 +48,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 static constexpr double UNSET = -1.0;
-static constexpr double CFL_MAX = 0.15;    // largest stable dt c0 / h measured (dam break)
 enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE };
-// what a particle is for this pair style
-enum { WATER_R = 0, SOLID_R = 1, REPEL_R = 2, SKIP_R = 3 };
-enum { DP_NONE = 0, DP_REPULSION = 1, DP_PRESSURE = 2 };
 
 /* ---------------------------------------------------------------------- */
 
@@ -92,6 +90,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   commflag = COMM_XSPH;
   wall_list_build = -1;
   uniform_type = -1;
+  dt_limit = {0.0, ""};
   comm_forward = 5;
   comm_reverse = 6;
 }
@@ -194,7 +193,7 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
     pk[i].irho = 1.0 / rho[i];
     pres[i] = tait_pressure(rho[i], rho0[t], B[t]);
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
-    pk[i].hrho = -rho0[t] * rho[i] / (7.0 * (B[t] + pres[i]));
+    pk[i].hrho = tait_hydrostatic_slope(rho[i], rho0[t], B[t], pres[i]);
   }
 
   // wall pressure, density and no-slip velocity extrapolated from the fluid (Adami et al. 2012)
@@ -220,26 +219,23 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
   // one set of pair constants for all type pairs, dimension
   if (uniform_type < 0) find_uniform();
   const int uni = uniform_type > 0;
-#define CDSPH_EVAL_D(K, D)                         \
-  if (d3)                                          \
-    uni ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>(); \
-  else                                             \
-    uni ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
-#define CDSPH_EVAL_K(K) \
-  if (!dl) {            \
-    CDSPH_EVAL_D(K, 0)  \
-  } else if (!hy) {     \
-    CDSPH_EVAL_D(K, 1)  \
-  } else {              \
-    CDSPH_EVAL_D(K, 2)  \
-  }
-  if (kernel == WENDLAND) {
-    CDSPH_EVAL_K(WENDLAND)
-  } else {
-    CDSPH_EVAL_K(CUBIC)
-  }
-#undef CDSPH_EVAL_K
-#undef CDSPH_EVAL_D
+  const int dmode = !dl ? 0 : (!hy ? 1 : 2);
+  with_kernel(kernel, [&](auto k) {
+    constexpr int K = decltype(k)::value;
+    auto by_dim = [&](auto dc) {
+      constexpr int D = decltype(dc)::value;
+      if (d3)
+        uni ? eval<K, D, 1, 3>() : eval<K, D, 0, 3>();
+      else
+        uni ? eval<K, D, 1, 2>() : eval<K, D, 0, 2>();
+    };
+    if (dmode == 0)
+      by_dim(std::integral_constant<int, 0>{});
+    else if (dmode == 1)
+      by_dim(std::integral_constant<int, 1>{});
+    else
+      by_dim(std::integral_constant<int, 2>{});
+  });
 
   if (xs && force->newton_pair) {
     commflag = COMM_XSPH;
@@ -389,41 +385,69 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
 
 int PairSPHFluidLJ::role_of(int p) const
 {
-  if (p == WATER) return WATER_R;
-  if (p == BOUNDARY) return SOLID_R;
-  if (p == ROCK) return ip_mode ? SOLID_R : SKIP_R;
-  if (p == DP)
-    return dp_mode == DP_PRESSURE ? SOLID_R : (dp_mode == DP_REPULSION ? REPEL_R : SKIP_R);
-  return SKIP_R;
+  return water_role(p, ip_mode != 0, dp_mode);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the pair loop: what it keeps of particle i, the per-type-pair constants (one set for every
+   pair with UNI, in registers; else the row of type i) and the loop-wide state
+------------------------------------------------------------------------- */
+
+struct PairSPHFluidLJ::WaterI {
+  int role, type;
+  double x, y, z, vx, vy, vz, m, rho, irho, prho2, hrho;
+  const double *vl;    // velocity in the laminar term (solids: their no-slip velocity)
+  double fx, fy, fz, drho, xsx, xsy, xsz;    // sums over j
+};
+struct PairSPHFluidLJ::TypeRow {
+  const double *cutsq, *ihsq, *gfac, *eta2, *avc, *avb, *musum, *dfac, *wfac;
+};
+struct PairSPHFluidLJ::UniformConst {
+  double cutsq, ihsq, gfac, eta2, avc, avb, musum, dfac, wfac;
+};
+template <int UNI> static inline double pick(double u, const double *row, int jtype)
+{
+  return UNI ? u : row[jtype];
+}
+
+struct PairSPHFluidLJ::Loop {
+  const dbl3 *x, *v;
+  const PairAtom *pk;
+  PairAcc *acc;
+  double **wvel, **xsph, **r0sq, **chi;
+  double xsph_eps, gx, gy, gz;
+  int xs, noslip, newton_pair, nlocal;
+};
 
 template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 {
-  const dbl3 *_noalias const x = (dbl3 *) atom->x[0];
-  const dbl3 *_noalias const v = (dbl3 *) atom->vest[0];
-  dbl3 *_noalias const f = (dbl3 *) atom->f[0];
-  double *drho = atom->drho;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const double gx = (DELTA == 2) ? gptr[0] : 0.0;
-  const double gy = (DELTA == 2) ? gptr[1] : 0.0;
-  const double gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
+  Loop L;
+  L.x = (dbl3 *) atom->x[0];
+  L.v = (dbl3 *) atom->vest[0];
+  L.pk = this->pk;
+  L.acc = this->acc;
+  L.wvel = this->wvel;
+  L.xsph = this->xsph;
+  L.r0sq = this->r0sq;
+  L.chi = this->chi;
+  L.xsph_eps = this->xsph_eps;
+  L.xs = xsph_eps > 0.0;
+  L.noslip = this->noslip;
+  L.newton_pair = force->newton_pair;
+  L.nlocal = atom->nlocal;
+  L.gx = (DELTA == 2) ? gptr[0] : 0.0;
+  L.gy = (DELTA == 2) ? gptr[1] : 0.0;
+  L.gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
+  const dbl3 *_noalias const x = L.x;
+  const dbl3 *_noalias const v = L.v;
+  const PairAtom *_noalias const pk = L.pk;
+  PairAcc *_noalias const acc = L.acc;
 
-  const PairAtom *_noalias const pk = this->pk;
-  double **const wvel = this->wvel;
-  double **const xsph = this->xsph;
-  const double xsph_eps = this->xsph_eps;
-
-  const int xs = xsph_eps > 0.0;
-  const int noslip = this->noslip;
   // one set of pair constants for every type pair (the usual case): keep them in registers
   const int tu = UNI ? uniform_type : 0;    // row 0 is zero-filled at allocation
-  const double u_cutsq = cutsq[tu][tu], u_ihsq = ihsq[tu][tu], u_gfac = gfac[tu][tu];
-  const double u_eta2 = eta2[tu][tu], u_avc = avc[tu][tu], u_avb = avb[tu][tu];
-  const double u_musum = musum[tu][tu], u_dfac = dfac[tu][tu], u_wfac = wfac[tu][tu];
-  PairAcc *_noalias const acc = this->acc;
+  const UniformConst u = {cutsq[tu][tu], ihsq[tu][tu],  gfac[tu][tu], eta2[tu][tu], avc[tu][tu],
+                          avb[tu][tu],   musum[tu][tu], dfac[tu][tu], wfac[tu][tu]};
+  const int nlocal = L.nlocal;
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) acc[i].f[0] = acc[i].f[1] = acc[i].f[2] = acc[i].drho = 0.0;
 
@@ -434,181 +458,203 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int ri = pk[i].role;
-    if (ri == SKIP_R) continue;
-    const int itype = pk[i].type;
-    const double xi = x[i].x, yi = x[i].y, zi = (DIM == 3) ? x[i].z : 0.0;
-    const double vxi = v[i].x, vyi = v[i].y, vzi = (DIM == 3) ? v[i].z : 0.0;
-    const double mi = pk[i].m;
-    const double rhoi = pk[i].rho;
-    const double irhoi = pk[i].irho;
-    const double pri = pk[i].prho2;
-    const double *vli = (ri == SOLID_R) ? wvel[i] : &v[i].x;    // laminar-term velocity (solids)
-    const double hrhoi = pk[i].hrho;
-    const double *cutsqi = cutsq[itype];
-    const double *ihsqi = ihsq[itype];
-    const double *gfaci = gfac[itype];
-    const double *eta2i = eta2[itype];
-    const double *avci = avc[itype];
-    const double *avbi = avb[itype];
-    const double *musumi = musum[itype];
-    const double *dfaci = dfac[itype];
-    const double *wfaci = wfac[itype];
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0;
-    double xsx = 0.0, xsy = 0.0, xsz = 0.0;
+    WaterI I;
+    I.role = pk[i].role;
+    if (I.role == SKIP_R) continue;
+    I.type = pk[i].type;
+    I.x = x[i].x, I.y = x[i].y, I.z = (DIM == 3) ? x[i].z : 0.0;
+    I.vx = v[i].x, I.vy = v[i].y, I.vz = (DIM == 3) ? v[i].z : 0.0;
+    I.m = pk[i].m;
+    I.rho = pk[i].rho;
+    I.irho = pk[i].irho;
+    I.prho2 = pk[i].prho2;
+    I.vl = (I.role == SOLID_R) ? L.wvel[i] : &v[i].x;
+    I.hrho = pk[i].hrho;
+    I.fx = I.fy = I.fz = I.drho = 0.0;
+    I.xsx = I.xsy = I.xsz = 0.0;
+    const int it = I.type;
+    const TypeRow row = {cutsq[it], ihsq[it],  gfac[it], eta2[it], avc[it],
+                         avb[it],   musum[it], dfac[it], wfac[it]};
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       // distance from LAMMPS' x first: a quarter of the listed pairs are in the skin only
-      const double dx = xi - x[j].x;
-      const double dy = yi - x[j].y;
-      const double dz = (DIM == 3) ? zi - x[j].z : 0.0;
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (UNI && rsq >= u_cutsq) continue;
+      const double d[3] = {I.x - x[j].x, I.y - x[j].y, (DIM == 3) ? I.z - x[j].z : 0.0};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (UNI && rsq >= u.cutsq) continue;
       const PairAtom &aj = pk[j];
       const int rj = aj.role;
       if (rj == SKIP_R) continue;
-      if (ri != WATER_R && rj != WATER_R) continue;    // solid-solid: other pair styles
-      const int jtype = aj.type;
-      if (!UNI && rsq >= cutsqi[jtype]) continue;
-
-      if (ri == REPEL_R || rj == REPEL_R) {
-        // water-DP (paper Eq. 18): the water particle's acceleration chi [(r0/r)^12 - (r0/r)^4]
-        // x / r^2 for r < r0, equal and opposite force on the DP; nothing else
-        if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
-          const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
-          const double fw =
-              ((ri == WATER_R) ? mi : aj.m) * chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
-          fxi += fw * dx / mi;    // the loop multiplies fxi by m_i
-          fyi += fw * dy / mi;
-          fzi += fw * dz / mi;
-          if (newton_pair || j < nlocal) {
-            PairAcc &cj = acc[j];
-            cj.f[0] -= fw * dx;
-            cj.f[1] -= fw * dy;
-            if (DIM == 3) cj.f[2] -= fw * dz;
-          }
-          if (evflag)
-            ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fw * dx, fw * dy, fw * dz, dx, dy,
-                         dz);
-        }
-        continue;
-      }
-
-      double w, dwq;
-      shape_in<KERNEL>(sqrt(rsq * (UNI ? u_ihsq : ihsqi[jtype])), w, dwq);
-      // grad_a W_ab = x_ab * F, F = (dW/dr)/r < 0
-      const double F = (UNI ? u_gfac : gfaci[jtype]) * dwq;
-
-      const double mj = aj.m;
-      const double irhoj = aj.irho;
-      const double dvx = vxi - aj.v[0];
-      const double dvy = vyi - aj.v[1];
-      const double dvz = (DIM == 3) ? vzi - aj.v[2] : 0.0;
-      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-      const double ir2 = 1.0 / (rsq + (UNI ? u_eta2 : eta2i[jtype]));
-
-      // pressure and Monaghan artificial viscosity (central)
-      // branch-free: mu_ab = 0 for separating pairs (v_ab . x_ab >= 0)
-      // 1/rhobar taken as the mean of 1/rho_a and 1/rho_b (differs by (drho/rho)^2 ~ 1e-5)
-      const double muab = (vdotr < 0.0 ? vdotr : 0.0) * ir2;    // times h, folded into avc, avb
-      const double pterm = pri + aj.prho2 +
-          (-(UNI ? u_avc : avci[jtype]) + (UNI ? u_avb : avbi[jtype]) * muab) * muab * 0.25 *
-              (irhoi + irhoj);
-      const double fc = -pterm * F;    // times m_i m_j x_ab
-      // Morris laminar viscosity (along v_ab; walls use their no-slip velocity)
-      const double fl = (UNI ? u_musum : musumi[jtype]) * irhoi * irhoj * F * rsq * ir2;
-      double lvx = dvx, lvy = dvy, lvz = dvz;
-      double fr = fc;
-      if (ri == SOLID_R || rj == SOLID_R) {
-        if (noslip) {
-          const double *vlj = (rj == SOLID_R) ? wvel[j] : aj.v;
-          lvx = vli[0] - vlj[0];
-          lvy = vli[1] - vlj[1];
-          lvz = (DIM == 3) ? vli[2] - vlj[2] : 0.0;
-        } else
-          lvx = lvy = lvz = 0.0;    // free slip: no viscous stress from walls (Adami et al. 2012)
-        // water-wall repulsion (paper Eq. 18): acceleration chi [(r0/r)^12 - (r0/r)^4] x / r^2
-        // of the water particle, equal and opposite force on the wall; a safety net for splashes
-        // that reach a wall with too few neighbours for the extrapolated wall pressure
-        if (rsq < r0sq[itype][jtype] && rsq > 0.0) {
-          const double q4 = r0sq[itype][jtype] * r0sq[itype][jtype] / (rsq * rsq);
-          const double flj = chi[itype][jtype] * (q4 * q4 * q4 - q4) / rsq;
-          fr += flj / ((ri == WATER_R) ? mj : mi);    // the loop multiplies by m_i m_j
-        }
-      }
-      const double fx = fr * dx + fl * lvx;
-      const double fy = fr * dy + fl * lvy;
-      const double fz = fr * dz + fl * lvz;
-      const double mimj = mi * mj;
-      fxi += mj * fx;
-      fyi += mj * fy;
-      fzi += mj * fz;
-
-      // continuity of the water (solids keep their own density: walls extrapolated, rock from
-      // pair sph/rock-damage)
-      const double vgw = vdotr * F;
-      double drho_i = (ri == WATER_R) ? mj * vgw : 0.0;
-      double drho_j = (rj == WATER_R) ? mi * vgw : 0.0;
-
-      // delta-SPH density diffusion between water particles
-      if (DELTA && ri == WATER_R && rj == WATER_R) {
-        double drh = aj.rho - rhoi;    // rho_b - rho_a
-        // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba, to first order in
-        // dP/(B + P) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference), with d rho/d P of the
-        // Tait EOS averaged over a and b so that the term is antisymmetric: the pair gives the
-        // same result from either side, on any rank
-        if (DELTA == 2) drh -= 0.5 * (hrhoi + aj.hrho) * (gx * dx + gy * dy + gz * dz);
-        const double dcoef = -(UNI ? u_dfac : dfaci[jtype]) * drh * F;
-        drho_i += dcoef * mj * irhoj;
-        drho_j -= dcoef * mi * irhoi;
-      }
-      drhoi += drho_i;
-
-      if (xs && ri == WATER_R && rj == WATER_R) {
-        const double wij = 0.5 * (UNI ? u_wfac : wfaci[jtype]) * w * xsph_eps * (irhoi + irhoj);
-        xsx -= mj * wij * dvx;
-        xsy -= mj * wij * dvy;
-        xsz -= mj * wij * dvz;
-        if (newton_pair || j < nlocal) {
-          xsph[j][0] += mi * wij * dvx;
-          xsph[j][1] += mi * wij * dvy;
-          if (DIM == 3) xsph[j][2] += mi * wij * dvz;
-        }
-      }
-
-      if (newton_pair || j < nlocal) {
-        PairAcc &cj = acc[j];
-        cj.f[0] -= mimj * fx;
-        cj.f[1] -= mimj * fy;
-        if (DIM == 3) cj.f[2] -= mimj * fz;
-        cj.drho += drho_j;
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, mimj * fx, mimj * fy, mimj * fz, dx, dy,
-                     dz);
+      if (I.role != WATER_R && rj != WATER_R) continue;    // solid-solid: other pair styles
+      if (!UNI && rsq >= row.cutsq[aj.type]) continue;
+      if (I.role == REPEL_R || rj == REPEL_R)
+        repel_pair<DIM>(L, I, i, j, d, rsq);
+      else
+        sph_pair<KERNEL, DELTA, UNI, DIM>(L, I, i, j, d, rsq, u, row);
     }
     PairAcc &ci = acc[i];
-    ci.f[0] += mi * fxi;
-    ci.f[1] += mi * fyi;
-    if (DIM == 3) ci.f[2] += mi * fzi;
-    ci.drho += drhoi;
-    if (xs) {
-      xsph[i][0] += xsx;
-      xsph[i][1] += xsy;
-      xsph[i][2] += xsz;
+    ci.f[0] += I.m * I.fx;
+    ci.f[1] += I.m * I.fy;
+    if (DIM == 3) ci.f[2] += I.m * I.fz;
+    ci.drho += I.drho;
+    if (L.xs) {
+      L.xsph[i][0] += I.xsx;
+      L.xsph[i][1] += I.xsy;
+      L.xsph[i][2] += I.xsz;
     }
   }
 
-  const int nsum = newton_pair ? nall : nlocal;
+  dbl3 *_noalias const f = (dbl3 *) atom->f[0];
+  double *drho = atom->drho;
+  const int nsum = L.newton_pair ? nall : nlocal;
   for (int i = 0; i < nsum; i++) {
     f[i].x += acc[i].f[0];
     f[i].y += acc[i].f[1];
     f[i].z += acc[i].f[2];
     drho[i] += acc[i].drho;
   }
+}
+
+/* ----------------------------------------------------------------------
+   water-DP (paper Eq. 18): the water particle's acceleration chi [(r0/r)^12 - (r0/r)^4] x / r^2
+   for r < r0, equal and opposite force on the DP; nothing else
+------------------------------------------------------------------------- */
+
+template <int DIM>
+inline void PairSPHFluidLJ::repel_pair(const Loop &L, WaterI &I, int i, int j, const double *d,
+                                       double rsq)
+{
+  const int it = I.type, jt = L.pk[j].type;
+  if (!(rsq < L.r0sq[it][jt] && rsq > 0.0)) return;
+  const double fw =
+      eq18_repulsion(L.r0sq[it][jt], rsq, ((I.role == WATER_R) ? I.m : L.pk[j].m) * L.chi[it][jt]);
+  I.fx += fw * d[0] / I.m;    // the loop multiplies fx by m_i
+  I.fy += fw * d[1] / I.m;
+  I.fz += fw * d[2] / I.m;
+  if (L.newton_pair || j < L.nlocal) {
+    PairAcc &cj = L.acc[j];
+    cj.f[0] -= fw * d[0];
+    cj.f[1] -= fw * d[1];
+    if (DIM == 3) cj.f[2] -= fw * d[2];
+  }
+  if (evflag)
+    ev_tally_xyz(i, j, L.nlocal, L.newton_pair, 0.0, 0.0, fw * d[0], fw * d[1], fw * d[2], d[0],
+                 d[1], d[2]);
+}
+
+/* ----------------------------------------------------------------------
+   an SPH pair with water: pressure, viscosities, continuity, delta-SPH and XSPH
+------------------------------------------------------------------------- */
+
+template <int KERNEL, int DELTA, int UNI, int DIM>
+inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, const double *d,
+                                     double rsq, const UniformConst &u, const TypeRow &row)
+{
+  const PairAtom &aj = L.pk[j];
+  const int rj = aj.role, jtype = aj.type;
+  double w, dwq;
+  shape_in<KERNEL>(sqrt(rsq * pick<UNI>(u.ihsq, row.ihsq, jtype)), w, dwq);
+  // grad_a W_ab = x_ab * F, F = (dW/dr)/r < 0
+  const double F = pick<UNI>(u.gfac, row.gfac, jtype) * dwq;
+
+  const double mj = aj.m;
+  const double irhoj = aj.irho;
+  const double dvx = I.vx - aj.v[0];
+  const double dvy = I.vy - aj.v[1];
+  const double dvz = (DIM == 3) ? I.vz - aj.v[2] : 0.0;
+  const double vdotr = dvx * d[0] + dvy * d[1] + dvz * d[2];
+  const double ir2 = 1.0 / (rsq + pick<UNI>(u.eta2, row.eta2, jtype));
+
+  // pressure and Monaghan artificial viscosity (central), branch-free
+  const double pterm =
+      pressure_viscosity_term(I.prho2, aj.prho2, vdotr, ir2, pick<UNI>(u.avc, row.avc, jtype),
+                              pick<UNI>(u.avb, row.avb, jtype), I.irho, irhoj);
+  const double fc = -pterm * F;    // times m_i m_j x_ab
+  // Morris laminar viscosity (along v_ab; walls use their no-slip velocity)
+  const double fl = morris_factor(pick<UNI>(u.musum, row.musum, jtype), I.irho, irhoj, F, rsq, ir2);
+  double lv[3] = {dvx, dvy, dvz};
+  double fr = fc;
+  double frw;
+  if ((I.role == SOLID_R || rj == SOLID_R) && wall_terms<DIM>(L, I, j, rsq, lv, frw)) fr += frw;
+  const double fx = fr * d[0] + fl * lv[0];
+  const double fy = fr * d[1] + fl * lv[1];
+  const double fz = fr * d[2] + fl * lv[2];
+  const double mimj = I.m * mj;
+  I.fx += mj * fx;
+  I.fy += mj * fy;
+  I.fz += mj * fz;
+
+  // continuity of the water (solids keep their own density: walls extrapolated, rock from
+  // pair sph/rock-damage)
+  const double vgw = vdotr * F;
+  double drho_i = (I.role == WATER_R) ? mj * vgw : 0.0;
+  double drho_j = (rj == WATER_R) ? I.m * vgw : 0.0;
+
+  // delta-SPH density diffusion between water particles
+  if (DELTA && I.role == WATER_R && rj == WATER_R) {
+    double drh = aj.rho - I.rho;    // rho_b - rho_a
+    // hydrostatic part rho^H_ba for the step dP = rho0 g . x_ba, to first order in
+    // dP/(B + P) ~ rho0 g 2h / B ~ 1e-3 (error ~1e-7 of the difference), with d rho/d P of the
+    // Tait EOS averaged over a and b so that the term is antisymmetric: the pair gives the
+    // same result from either side, on any rank
+    if (DELTA == 2) drh -= 0.5 * (I.hrho + aj.hrho) * (L.gx * d[0] + L.gy * d[1] + L.gz * d[2]);
+    const double dcoef = delta_density(pick<UNI>(u.dfac, row.dfac, jtype), drh, F);
+    drho_i += dcoef * mj * irhoj;
+    drho_j -= dcoef * I.m * I.irho;
+  }
+  I.drho += drho_i;
+
+  if (L.xs && I.role == WATER_R && rj == WATER_R) {
+    const double wij =
+        xsph_weight(pick<UNI>(u.wfac, row.wfac, jtype), w, L.xsph_eps, I.irho, irhoj);
+    I.xsx -= mj * wij * dvx;
+    I.xsy -= mj * wij * dvy;
+    I.xsz -= mj * wij * dvz;
+    if (L.newton_pair || j < L.nlocal) {
+      L.xsph[j][0] += I.m * wij * dvx;
+      L.xsph[j][1] += I.m * wij * dvy;
+      if (DIM == 3) L.xsph[j][2] += I.m * wij * dvz;
+    }
+  }
+
+  if (L.newton_pair || j < L.nlocal) {
+    PairAcc &cj = L.acc[j];
+    cj.f[0] -= mimj * fx;
+    cj.f[1] -= mimj * fy;
+    if (DIM == 3) cj.f[2] -= mimj * fz;
+    cj.drho += drho_j;
+  }
+  if (evflag)
+    ev_tally_xyz(i, j, L.nlocal, L.newton_pair, 0.0, 0.0, mimj * fx, mimj * fy, mimj * fz, d[0],
+                 d[1], d[2]);
+}
+
+/* ----------------------------------------------------------------------
+   a water-solid pair: the laminar term with the solid's no-slip velocity (free slip: none) and
+   the water-wall repulsion (paper Eq. 18), a safety net for splashes that reach a wall with too
+   few neighbours for the extrapolated wall pressure; true when the repulsion acts, with its part
+   of the radial factor in frw
+------------------------------------------------------------------------- */
+
+template <int DIM>
+inline bool PairSPHFluidLJ::wall_terms(const Loop &L, const WaterI &I, int j, double rsq,
+                                       double *lv, double &frw)
+{
+  const PairAtom &aj = L.pk[j];
+  if (L.noslip) {
+    const double *vlj = (aj.role == SOLID_R) ? L.wvel[j] : aj.v;
+    lv[0] = I.vl[0] - vlj[0];
+    lv[1] = I.vl[1] - vlj[1];
+    lv[2] = (DIM == 3) ? I.vl[2] - vlj[2] : 0.0;
+  } else
+    lv[0] = lv[1] = lv[2] = 0.0;    // free slip: no viscous stress from walls (Adami et al. 2012)
+  const int it = I.type, jt = aj.type;
+  if (!(rsq < L.r0sq[it][jt] && rsq > 0.0)) return false;
+  const double flj = eq18_repulsion(L.r0sq[it][jt], rsq, L.chi[it][jt]);
+  frw = flj / ((I.role == WATER_R) ? aj.m : I.m);    // the loop multiplies by m_i m_j
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -771,7 +817,7 @@ void PairSPHFluidLJ::set_type_property(int t, double rho0_one, double c0_one, do
   rho0[t] = rho0_one;
   c0[t] = c0_one;
   mu[t] = mu_one;
-  B[t] = c0_one * c0_one * rho0_one / 7.0;
+  B[t] = tait_B(c0_one, rho0_one);
   typeset[t] = 1;
 }
 
@@ -886,16 +932,16 @@ void PairSPHFluidLJ::init_style()
                    "Pair style sph/fluid-lj xsph {} has no effect without fix cdsph/integrate",
                    xsph_eps);
 
-  // Courant limit dt <= 0.15 h / c0 for the water types in use: measured on the dam break with
-  // the Wendland kernel and h = 2 dx, 0.2 h/c0 diverges after the impact on the far wall, while
-  // 0.15 and 0.125 run to the end (docs/validation.md)
+  // Courant limit dt <= 0.15 h / c0 for the water types in use (cdsph_materials.h)
   double dtmax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
-        const double dt = CFL_MAX * h[i][j] / MAX(c0[i], c0[j]);
+        const double dt = water_timestep(h[i][j], MAX(c0[i], c0[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
+  dt_limit = {dtmax,
+              fmt::format("sph/fluid-lj: Courant limit {} h/c0 = {:.6g} s", WATER_COURANT, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(
         lmp,
@@ -904,13 +950,37 @@ void PairSPHFluidLJ::init_style()
         kernel_name(kernel), delta, (hydro_flag && gptr) ? " (hydrostatic part removed)" : "",
         xsph_eps, noslip ? "no-slip" : "free-slip", ip_mode ? "pressure" : "none",
         dp_mode == DP_PRESSURE ? "pressure" : (dp_mode == DP_REPULSION ? "repulsion" : "none"),
-        gsource, CFL_MAX, dtmax);
+        gsource, WATER_COURANT, dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
                      "{:.6g} s",
-                     update->dt, CFL_MAX, dtmax);
+                     update->dt, WATER_COURANT, dtmax);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHFluidLJ::sound_speed(int phase, int type) const
+{
+  if (!allocated || phase != WATER || type < 1 || type > atom->ntypes || !typeset[type]) return 0.0;
+  return c0[type];
+}
+
+bool PairSPHFluidLJ::water_type(int type, double &rho0_t, double &B_t) const
+{
+  if (!allocated || type < 1 || type > atom->ntypes || !typeset[type]) return false;
+  rho0_t = rho0[type];
+  B_t = B[type];
+  return rho0_t > 0.0 && B_t > 0.0;
+}
+
+double PairSPHFluidLJ::max_smoothing_length() const
+{
+  double hmax = 0.0;
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++) hmax = MAX(hmax, h[i][i]);
+  return hmax;
 }
 
 /* ---------------------------------------------------------------------- */

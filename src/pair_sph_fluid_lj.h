@@ -11,13 +11,14 @@ PairStyle(sph/fluid-lj,PairSPHFluidLJ);
 #ifndef LMP_PAIR_SPH_FLUID_LJ_H
 #define LMP_PAIR_SPH_FLUID_LJ_H
 
+#include "cdsph_interface.h"
 #include "pair.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairSPHFluidLJ : public Pair {
+class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
  public:
   PairSPHFluidLJ(class LAMMPS *);
   ~PairSPHFluidLJ() override;
@@ -40,6 +41,13 @@ class PairSPHFluidLJ : public Pair {
 
   // XSPH velocity correction of local atoms from the last force call (nullptr when off)
   double **xsph_correction() const { return xsph_eps > 0.0 ? xsph : nullptr; }
+
+  // CDSPH::PhysicsStyle: c0 for water of a type with coefficients; the Courant limit
+  double sound_speed(int phase, int type) const override;
+  CDSPH::TimestepLimit timestep_limit() const override { return dt_limit; }
+  // Tait constants of a water type (false: the type has none), for fix cdsph/eps water
+  bool water_type(int type, double &rho0, double &B) const;
+  double max_smoothing_length() const;
 
  protected:
   int kernel;          // CDSPH::CUBIC or CDSPH::WENDLAND
@@ -90,7 +98,21 @@ class PairSPHFluidLJ : public Pair {
   bigint wall_list_build;     // neighbor->ncalls (reset every run) when wpairs was collected
   std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
 
+  CDSPH::TimestepLimit dt_limit;
+
+  // the pair loop and its two kinds of pair (pair_sph_fluid_lj.cpp)
+  struct WaterI;
+  struct TypeRow;
+  struct UniformConst;
+  struct Loop;
   template <int KERNEL, int DELTA, int UNI, int DIM> void eval();
+  template <int DIM>
+  void repel_pair(const Loop &, WaterI &, int i, int j, const double *d, double rsq);
+  template <int KERNEL, int DELTA, int UNI, int DIM>
+  void sph_pair(const Loop &, WaterI &, int i, int j, const double *d, double rsq,
+                const UniformConst &, const TypeRow &);
+  template <int DIM>
+  bool wall_terms(const Loop &, const WaterI &, int j, double rsq, double *lv, double &frw);
   void find_uniform();
   int role_of(int phase) const;
   template <int KERNEL> void wall_state(const double *);

@@ -22,12 +22,12 @@
 #include "pair_sph_rock_damage.h"
 
 #include "atom.h"
-#include "cdsph_kernel.h"
+#include "cdsph_rock_terms.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "math_eigen.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -41,16 +41,6 @@ using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 enum { COMM_S, COMM_B };
-
-static inline void full3(const double *s, double m[3][3])
-{
-  m[0][0] = s[0];
-  m[1][1] = s[1];
-  m[2][2] = s[2];
-  m[0][1] = m[1][0] = s[3];
-  m[0][2] = m[2][0] = s[4];
-  m[1][2] = m[2][1] = s[5];
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -79,6 +69,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   commflag = COMM_S;
   bcorr = nullptr;
   smooth_wanted = 0;
+  dt_limit = {0.0, ""};
   comm_forward = 6;
   comm_reverse = NACC;
 }
@@ -125,7 +116,7 @@ void PairSPHRockDamage::grow(int n)
   memory->create(bcorr, nmax, 6, "sph/rock-damage:bcorr");
   memory->create(acc, nmax, NACC, "sph/rock-damage:acc");
   memory->create(cauchy, nmax, 6, "sph/rock-damage:cauchy");
-  memory->create(pk, nmax, PK, "sph/rock-damage:pk");
+  memory->create(pk, nmax, RockRecord::SIZE, "sph/rock-damage:pk");
   memory->create(ssm, nmax, 7, "sph/rock-damage:ssm");
   memory->create(vol, nmax, "sph/rock-damage:vol");
 }
@@ -135,83 +126,106 @@ void PairSPHRockDamage::grow(int n)
 void PairSPHRockDamage::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  const int nlocal = atom->nlocal;
   if (atom->nmax > nmax) grow(atom->nmax);
 
   // deviatoric stress of ghosts: it changes every step
   comm->forward_comm(this, 6);
-  const int nall = nlocal + atom->nghost;
+  const int dim = domain->dimension;
 
+  with_kernel(kernel, [&](auto k) {
+    collect_pairs<decltype(k)::value>();
+  });
+  cauchy_and_volume();
+  if (dim == 2)
+    accumulate<2>();
+  else
+    accumulate<3>();
+  if (force->newton_pair) comm->reverse_comm(this, NACC);
+  stress_rates();
+
+  // the correction matrices of the ghosts
+  if (correct) {
+    commflag = COMM_B;
+    comm->forward_comm(this, 6);
+    commflag = COMM_S;
+  }
+  pack_records();
+  type_pair_table();
+
+  // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
+  if (dim == 2)
+    correct ? momentum<2, true>() : momentum<2, false>();
+  else
+    correct ? momentum<3, true>() : momentum<3, false>();
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   pass 0: every rock-rock pair within the cutoff once, with its kernel value (shape w, without
+   the normalisation) and grad_a W_ab = d * F (F = sigma/h^(d+2) w'(q)/q < 0); pairs without the
+   kernel bond (psi = 0, Eqs. 7-8: a DP or any other phase) drop out here
+------------------------------------------------------------------------- */
+
+template <int KER> void PairSPHRockDamage::collect_pairs()
+{
   double **x = atom->x;
-  double **v = atom->vest;
-  double **f = atom->f;
-  double *rho = atom->rho;
-  double *drho = atom->drho;
-  const double *mass = atom->mass;
-  const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
-  double **S = atom->darray[s_index];
-  double **dS = atom->darray[ds_index];
-  const int newton_pair = force->newton_pair;
-  const int dim = domain->dimension;
-  const bool pair_j = newton_pair != 0;
-
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  // pass 0: every rock-rock pair within the cutoff once, with its kernel value (shape w, without
-  // the normalisation) and grad_a W_ab = d * F (F = sigma/h^(d+2) w'(q)/q < 0); a DP (phase 2)
-  // or any other phase drops out here (psi = 0, Eqs. 7-8)
   npairs = 0;
-  auto pass0 = [&](auto kc) {
-    constexpr int KER = decltype(kc)::value;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (phase[i] != ROCK) continue;
-      const int itype = type[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-      if (npairs + jnum > maxpairs) {
-        maxpairs = npairs + jnum + maxpairs / 2 + 1024;
-        memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
-      }
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (phase[j] != ROCK) continue;
-        const int jtype = type[j];
-        const double d0 = xi - x[j][0], d1 = yi - x[j][1], d2 = zi - x[j][2];
-        const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
-        if (rsq >= cutsq[itype][jtype]) continue;
-        double w, dwq;
-        shape_in<KER>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
-        RockPair &p = pairs[npairs++];
-        p.i = i;
-        p.j = j;
-        p.d[0] = d0;
-        p.d[1] = d1;
-        p.d[2] = d2;
-        p.w = w;
-        p.F = ffac[itype][jtype] * dwq;
-      }
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (phase[i] != ROCK) continue;
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    if (npairs + jnum > maxpairs) {
+      maxpairs = npairs + jnum + maxpairs / 2 + 1024;
+      memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
     }
-  };
-  if (kernel == WENDLAND)
-    pass0(std::integral_constant<int, WENDLAND>{});
-  else
-    pass0(std::integral_constant<int, CUBIC>{});
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!kernel_bonded(phase[i], phase[j])) continue;
+      const int jtype = type[j];
+      const double d0 = xi - x[j][0], d1 = yi - x[j][1], d2 = zi - x[j][2];
+      const double rsq = d0 * d0 + d1 * d1 + d2 * d2;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      double w, dwq;
+      shape_in<KER>(sqrt(rsq) * ihh[itype][jtype], w, dwq);
+      RockPair &p = pairs[npairs++];
+      p.i = i;
+      p.j = j;
+      p.d[0] = d0;
+      p.d[1] = d1;
+      p.d[2] = d2;
+      p.w = w;
+      p.F = ffac[itype][jtype] * dwq;
+    }
+  }
+}
 
-  // pass 1: velocity gradient L (0-8), correction matrix A = sum_b V_b (x_b - x_a) (x) grad_a W
-  // (9-14: xx yy zz xy xz yz), smoothed Cauchy stress sum_b V_b sigma_b W_ab (15-20) and its
-  // Shepard weight (21), self included in the last two
-  if (nall > 0) memset(&acc[0][0], 0, sizeof(double) * NACC * nall);    // one contiguous block
+/* ----------------------------------------------------------------------
+   Cauchy stress -P I + S and volume m/rho of local and ghost rock
+------------------------------------------------------------------------- */
+
+void PairSPHRockDamage::cauchy_and_volume()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const double *rho = atom->rho;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  double **S = atom->darray[s_index];
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
     const int t = type[i];
-    const double p = K[t] * (rho[i] / rho0[t] - 1.0);
+    const double p = rock_pressure(K[t], rho[i], rho0[t]);
     const double *si = S[i];
     double *c = cauchy[i];
     c[0] = si[0] - p;
@@ -222,79 +236,105 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     c[5] = si[5];
     vol[i] = (rmass ? rmass[i] : mass[t]) / rho[i];
   }
-  auto add_sigma = [&](double *o, const double *c, double wv) {
-    o[15] += wv * c[0];
-    o[16] += wv * c[1];
-    o[17] += wv * c[2];
-    o[18] += wv * c[3];
-    o[19] += wv * c[4];
-    o[20] += wv * c[5];
-    o[21] += wv;
-  };
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: velocity gradient L (0-8), correction matrix A = sum_b V_b (x_b - x_a) (x) grad_a W
+   (9-14: xx yy zz xy xz yz), smoothed Cauchy stress sum_b V_b sigma_b W_ab (15-20) and its
+   Shepard weight (21), self included in the last two. ND = 2: no z components (d_z = v_z = 0,
+   and with them L, A and the xz, yz stresses)
+------------------------------------------------------------------------- */
+
+static inline void add_sigma(double *o, const double *c, double wv)
+{
+  o[15] += wv * c[0];
+  o[16] += wv * c[1];
+  o[17] += wv * c[2];
+  o[18] += wv * c[3];
+  o[19] += wv * c[4];
+  o[20] += wv * c[5];
+  o[21] += wv;
+}
+
+template <int ND> void PairSPHRockDamage::accumulate()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  double **v = atom->vest;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  const bool pair_j = force->newton_pair != 0;
   const bool smooth = smooth_wanted != 0;
+
+  if (nall > 0) memset(&acc[0][0], 0, sizeof(double) * NACC * nall);    // one contiguous block
   if (smooth)
     for (int i = 0; i < nlocal; i++) {
       if (phase[i] != ROCK) continue;
       const int t = type[i];
       add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
     }
-  // ND = 2: no z components (d_z = v_z = 0, and with them L, A and the xz, yz stresses)
-  auto pass1 = [&](auto ndc) {
-    constexpr int ND = decltype(ndc)::value;
-    const int np1 = npairs;
-    const RockPair *const pr1 = pairs;
-    for (int n = 0; n < np1; n++) {
-      const RockPair &p = pr1[n];
-      const int i = p.i, j = p.j;
-      const double *d = p.d;
-      const double F = p.F;
-      const double vi = vol[j], vj = vol[i];
-      double dvF[3];
-      for (int a = 0; a < ND; a++) dvF[a] = (v[j][a] - v[i][a]) * F;
-      double *oi = acc[i];
-      double *oj = (pair_j || j < nlocal) ? acc[j] : nullptr;
-      for (int a = 0; a < ND; a++)
-        for (int b = 0; b < ND; b++) {
-          const double t = dvF[a] * d[b];    // (v_b - v_a)^a (grad W)^b
-          oi[3 * a + b] += vi * t;
-          if (oj) oj[3 * a + b] += vj * t;
-        }
-      // A = sum_b V_b (x_b - x_a) (x) grad_a W = -sum_b V_b F d (x) d (symmetric)
-      const double a0 = -d[0] * d[0] * F, a1 = -d[1] * d[1] * F, a3 = -d[0] * d[1] * F;
-      oi[9] += vi * a0;
-      oi[10] += vi * a1;
-      oi[12] += vi * a3;
+  const int np1 = npairs;
+  const RockPair *const pr1 = pairs;
+  for (int n = 0; n < np1; n++) {
+    const RockPair &p = pr1[n];
+    const int i = p.i, j = p.j;
+    const double *d = p.d;
+    const double F = p.F;
+    const double vi = vol[j], vj = vol[i];
+    double dvF[3];
+    for (int a = 0; a < ND; a++) dvF[a] = (v[j][a] - v[i][a]) * F;
+    double *oi = acc[i];
+    double *oj = (pair_j || j < nlocal) ? acc[j] : nullptr;
+    for (int a = 0; a < ND; a++)
+      for (int b = 0; b < ND; b++) {
+        const double t = dvF[a] * d[b];    // (v_b - v_a)^a (grad W)^b
+        oi[3 * a + b] += vi * t;
+        if (oj) oj[3 * a + b] += vj * t;
+      }
+    // A = sum_b V_b (x_b - x_a) (x) grad_a W = -sum_b V_b F d (x) d (symmetric)
+    const double a0 = -d[0] * d[0] * F, a1 = -d[1] * d[1] * F, a3 = -d[0] * d[1] * F;
+    oi[9] += vi * a0;
+    oi[10] += vi * a1;
+    oi[12] += vi * a3;
+    if (oj) {
+      oj[9] += vj * a0;
+      oj[10] += vj * a1;
+      oj[12] += vj * a3;
+    }
+    if (ND == 3) {
+      const double a2 = -d[2] * d[2] * F, a4 = -d[0] * d[2] * F, a5 = -d[1] * d[2] * F;
+      oi[11] += vi * a2;
+      oi[13] += vi * a4;
+      oi[14] += vi * a5;
       if (oj) {
-        oj[9] += vj * a0;
-        oj[10] += vj * a1;
-        oj[12] += vj * a3;
-      }
-      if (ND == 3) {
-        const double a2 = -d[2] * d[2] * F, a4 = -d[0] * d[2] * F, a5 = -d[1] * d[2] * F;
-        oi[11] += vi * a2;
-        oi[13] += vi * a4;
-        oi[14] += vi * a5;
-        if (oj) {
-          oj[11] += vj * a2;
-          oj[13] += vj * a4;
-          oj[14] += vj * a5;
-        }
-      }
-      if (smooth) {
-        const double wk = wfac[type[i]][type[j]] * p.w;
-        add_sigma(oi, cauchy[j], wk * vi);
-        if (oj) add_sigma(oj, cauchy[i], wk * vj);
+        oj[11] += vj * a2;
+        oj[13] += vj * a4;
+        oj[14] += vj * a5;
       }
     }
-  };
-  if (dim == 2)
-    pass1(std::integral_constant<int, 2>{});
-  else
-    pass1(std::integral_constant<int, 3>{});
-  if (newton_pair) comm->reverse_comm(this, NACC);
+    if (smooth) {
+      const double wk = wfac[type[i]][type[j]] * p.w;
+      add_sigma(oi, cauchy[j], wk * vi);
+      if (oj) add_sigma(oj, cauchy[i], wk * vj);
+    }
+  }
+}
 
-  // stress rate (Jaumann) of local rock; with the gradient correction L = L_raw A^-1 and the
-  // density rate -rho tr(L)
+/* ----------------------------------------------------------------------
+   stress rate (Jaumann) of local rock; with the gradient correction L = L_raw A^-1 and the
+   density rate -rho tr(L); the smoothed stress for the fracture switch
+------------------------------------------------------------------------- */
+
+void PairSPHRockDamage::stress_rates()
+{
+  const int nlocal = atom->nlocal;
+  const int dim = domain->dimension;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  double *rho = atom->rho;
+  double *drho = atom->drho;
+  double **S = atom->darray[s_index];
+  double **dS = atom->darray[ds_index];
   for (int i = 0; i < nlocal; i++) {
     double *o = acc[i];
     for (int k = 0; k < 7; k++) ssm[i][k] = o[15 + k];
@@ -307,59 +347,27 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     double L[9];
     for (int k = 0; k < 9; k++) L[k] = o[k];
     if (correct) {
-      double a[3][3];
-      full3(o + 9, a);
-      if (dim == 2) a[2][2] = 1.0;
-      double b[3][3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
-      if (invert3(a, b, CORR_MIN_DET)) {
-        for (int r = 0; r < 3; r++)
-          for (int c = 0; c < 3; c++)
-            L[3 * r + c] = o[3 * r] * b[0][c] + o[3 * r + 1] * b[1][c] + o[3 * r + 2] * b[2][c];
-      }
-      double *bi = bcorr[i];
-      bi[0] = b[0][0];
-      bi[1] = b[1][1];
-      bi[2] = b[2][2];
-      bi[3] = 0.5 * (b[0][1] + b[1][0]);
-      bi[4] = 0.5 * (b[0][2] + b[2][0]);
-      bi[5] = 0.5 * (b[1][2] + b[2][1]);
+      correct_gradient(o, o + 9, dim, CORR_MIN_DET, L, bcorr[i]);
       drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
     }
-    double eps[3][3], om[3][3], s[3][3];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) {
-        eps[a][b] = 0.5 * (L[3 * a + b] + L[3 * b + a]);
-        om[a][b] = 0.5 * (L[3 * a + b] - L[3 * b + a]);
-      }
-    full3(S[i], s);
-    const double tr = (eps[0][0] + eps[1][1] + eps[2][2]) / 3.0;
-    const double g2 = 2.0 * G[type[i]];
-    double r[3][3];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) {
-        double rot = 0.0;
-        for (int c = 0; c < 3; c++) rot += s[a][c] * om[b][c] + om[a][c] * s[c][b];
-        r[a][b] = g2 * (eps[a][b] - (a == b ? tr : 0.0)) + rot;
-      }
-    dS[i][0] = r[0][0];
-    dS[i][1] = r[1][1];
-    dS[i][2] = r[2][2];
-    dS[i][3] = r[0][1];
-    dS[i][4] = r[0][2];
-    dS[i][5] = r[1][2];
+    jaumann_rate(L, S[i], G[type[i]], dS[i]);
   }
+}
 
-  // the correction matrices of the ghosts
-  if (correct) {
-    commflag = COMM_B;
-    comm->forward_comm(this, 6);
-    commflag = COMM_S;
-  }
+/* ----------------------------------------------------------------------
+   the pass-2 record of local and ghost rock (ghost S and rho are current)
+------------------------------------------------------------------------- */
 
-  // per particle, one packed record for pass 2 (the loop reads it for j at random: one record
-  // instead of six arrays, 2D components first so that a 2D pair touches 104 of its bytes):
-  // sigma/rho^2, the artificial stress R, the correction B, velocity, density and mass of local
-  // and ghost rock (ghost S and rho are current)
+void PairSPHRockDamage::pack_records()
+{
+  using namespace RockRecord;
+  const int nall = atom->nlocal + atom->nghost;
+  double **v = atom->vest;
+  const double *rho = atom->rho;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
   const double art_eps_l = art_eps;
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
@@ -369,20 +377,23 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     if (art_eps_l == 0.0)
       for (int k = 0; k < 6; k++) r6[k] = 0.0;
     else
-      artificial_stress(cauchy[i], ir2, r6);
+      artificial_stress(cauchy[i], -art_eps_l * ir2, r6);
     for (int k = 0; k < 6; k++) {
-      q[PK_S[k]] = cauchy[i][k] * ir2;
-      q[PK_R[k]] = r6[k];
-      q[PK_B[k]] = correct ? bcorr[i][k] : 0.0;
+      q[S6[k]] = cauchy[i][k] * ir2;
+      q[R6[k]] = r6[k];
+      q[B6[k]] = correct ? bcorr[i][k] : 0.0;
     }
-    q[P_VX] = v[i][0];
-    q[P_VY] = v[i][1];
-    q[P_VZ] = v[i][2];
-    q[P_RHO] = rho[i];
-    q[P_M] = rmass ? rmass[i] : mass[type[i]];
+    q[VX] = v[i][0];
+    q[VY] = v[i][1];
+    q[VZ] = v[i][2];
+    q[RHO] = rho[i];
+    q[M] = rmass ? rmass[i] : mass[type[i]];
   }
+}
 
-  // per type pair constants in one flat table
+// per type pair constants of pass 2 in one flat table
+void PairSPHRockDamage::type_pair_table()
+{
   const int nt1 = atom->ntypes + 1;
   tpair.resize((size_t) nt1 * nt1);
   for (int a = 1; a < nt1; a++)
@@ -394,211 +405,56 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
       t.cbar = 0.5 * (cp[a] + cp[b]);
       t.iwdp = iwdp[a][b];
     }
+}
 
-  // pass 2: momentum and (without the gradient correction) continuity, paper Eqs. 1 and 4
-  const bool art4 = (art_n == 4.0);
-  const bool art_excess = (art_form == ART_EXCESS);
-  const bool art_on = art_eps_l > 0.0;
-  const double art_n_l = art_n;
-  const bool corr = correct != 0;
+/* ----------------------------------------------------------------------
+   pass 2: momentum (paper Eq. 4) and, without the gradient correction, continuity (Eq. 1)
+------------------------------------------------------------------------- */
+
+template <int ND, bool CORR> void PairSPHRockDamage::momentum()
+{
+  using namespace RockRecord;
+  double **f = atom->f;
+  double *drho = atom->drho;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const bool pair_j = newton_pair != 0;
+  const int nt1 = atom->ntypes + 1;
+  const ArtificialStressFactor fac{art_eps > 0.0, art_n == 4.0, art_form == ART_EXCESS, art_n};
   const int np = npairs;
   const RockPair *const pr = pairs;
   const TypePair *const tp = tpair.data();
   double **const q = pk;
-  auto pass2 = [&](auto ndc) {
-    constexpr int ND = decltype(ndc)::value;
-    for (int n = 0; n < np; n++) {
-      const RockPair &p = pr[n];
-      const int i = p.i, j = p.j;
-      const int itype = type[i], jtype = type[j];
-      const TypePair &t2 = tp[itype * nt1 + jtype];
-      const double *d = p.d;
-      const double F = p.F;
-      const double *A = q[i], *B = q[j];
-      const double mi = A[P_M];
-      const double mj = B[P_M];
-      double vdotr = (A[P_VX] - B[P_VX]) * d[0] + (A[P_VY] - B[P_VY]) * d[1];
-      if (ND == 3) vdotr += (A[P_VZ] - B[P_VZ]) * d[2];
-      // Monaghan's viscosity, approaching pairs only: branch-free (the sign of v.r is random
-      // from pair to pair, a branch on it mispredicts), mu = 0 gives exactly Pi = 0
-      const double hij = t2.h;
-      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];    // as in pass 0
-      const double muab = hij * (vdotr < 0.0 ? vdotr : 0.0) / (rsq + 0.01 * hij * hij);
-      const double pv =
-          (-t2.b1 * t2.cbar * muab + t2.b2 * muab * muab) / (0.5 * (A[P_RHO] + B[P_RHO]));
-      // artificial stress factor f^n with f = W(r)/W(dp)
-      double fn = 0.0;
-      if (art_on) {
-        const double qq = p.w * t2.iwdp;
-        if (art4) {
-          const double q2 = qq * qq;
-          fn = q2 * q2;
-        } else
-          fn = pow(qq, art_n_l);
-        // excess form: only the part of f^n above its value at the initial spacing, so that the
-        // term vanishes on the undisturbed lattice and does not change the resolved stiffness
-        if (art_excess) fn = (fn > 1.0) ? fn - 1.0 : 0.0;
-      }
-      // t = sigma_a/rho_a^2 + sigma_b/rho_b^2 + (R_a + R_b) f^n - Pi_ab I (xx yy zz xy xz yz)
-      const double mimjF = mi * mj * F;
-      double fx, fy, fz;
-      if (corr) {
-        // sigma_a/rho_a^2 . B_a grad W + sigma_b/rho_b^2 . B_b grad W: antisymmetric in a, b
-        if (ND == 2) {    // t_zz, t_xz, t_yz do not enter the in-plane force
-          const double t0 = (A[P_RXX] + B[P_RXX]) * fn - pv;
-          const double t1 = (A[P_RYY] + B[P_RYY]) * fn - pv;
-          const double t3 = (A[P_RXY] + B[P_RXY]) * fn;
-          const double ga0 = A[P_BXX] * d[0] + A[P_BXY] * d[1];
-          const double ga1 = A[P_BXY] * d[0] + A[P_BYY] * d[1];
-          const double gb0 = B[P_BXX] * d[0] + B[P_BXY] * d[1];
-          const double gb1 = B[P_BXY] * d[0] + B[P_BYY] * d[1];
-          fx = mimjF *
-              (t0 * d[0] + t3 * d[1] + A[P_SXX] * ga0 + A[P_SXY] * ga1 + B[P_SXX] * gb0 +
-               B[P_SXY] * gb1);
-          fy = mimjF *
-              (t3 * d[0] + t1 * d[1] + A[P_SXY] * ga0 + A[P_SYY] * ga1 + B[P_SXY] * gb0 +
-               B[P_SYY] * gb1);
-          fz = 0.0;
-        } else {
-          double t[6], sa[6], sb[6], ba[6], bb[6];
-          for (int k = 0; k < 6; k++) {
-            t[k] = (A[PK_R[k]] + B[PK_R[k]]) * fn;
-            sa[k] = A[PK_S[k]];
-            sb[k] = B[PK_S[k]];
-            ba[k] = A[PK_B[k]];
-            bb[k] = B[PK_B[k]];
-          }
-          t[0] -= pv;
-          t[1] -= pv;
-          t[2] -= pv;
-          const double ga[3] = {ba[0] * d[0] + ba[3] * d[1] + ba[4] * d[2],
-                                ba[3] * d[0] + ba[1] * d[1] + ba[5] * d[2],
-                                ba[4] * d[0] + ba[5] * d[1] + ba[2] * d[2]};
-          const double gb[3] = {bb[0] * d[0] + bb[3] * d[1] + bb[4] * d[2],
-                                bb[3] * d[0] + bb[1] * d[1] + bb[5] * d[2],
-                                bb[4] * d[0] + bb[5] * d[1] + bb[2] * d[2]};
-          fx = mimjF *
-              (t[0] * d[0] + t[3] * d[1] + t[4] * d[2] + sa[0] * ga[0] + sa[3] * ga[1] +
-               sa[4] * ga[2] + sb[0] * gb[0] + sb[3] * gb[1] + sb[4] * gb[2]);
-          fy = mimjF *
-              (t[3] * d[0] + t[1] * d[1] + t[5] * d[2] + sa[3] * ga[0] + sa[1] * ga[1] +
-               sa[5] * ga[2] + sb[3] * gb[0] + sb[1] * gb[1] + sb[5] * gb[2]);
-          fz = mimjF *
-              (t[4] * d[0] + t[5] * d[1] + t[2] * d[2] + sa[4] * ga[0] + sa[5] * ga[1] +
-               sa[2] * ga[2] + sb[4] * gb[0] + sb[5] * gb[1] + sb[2] * gb[2]);
-        }
-      } else {
-        if (ND == 2) {
-          const double t0 = A[P_SXX] + B[P_SXX] + (A[P_RXX] + B[P_RXX]) * fn - pv;
-          const double t1 = A[P_SYY] + B[P_SYY] + (A[P_RYY] + B[P_RYY]) * fn - pv;
-          const double t3 = A[P_SXY] + B[P_SXY] + (A[P_RXY] + B[P_RXY]) * fn;
-          fx = mimjF * (t0 * d[0] + t3 * d[1]);
-          fy = mimjF * (t3 * d[0] + t1 * d[1]);
-          fz = 0.0;
-        } else {
-          double t[6];
-          for (int k = 0; k < 6; k++)
-            t[k] = A[PK_S[k]] + B[PK_S[k]] + (A[PK_R[k]] + B[PK_R[k]]) * fn;
-          t[0] -= pv;
-          t[1] -= pv;
-          t[2] -= pv;
-          fx = mimjF * (t[0] * d[0] + t[3] * d[1] + t[4] * d[2]);
-          fy = mimjF * (t[3] * d[0] + t[1] * d[1] + t[5] * d[2]);
-          fz = mimjF * (t[4] * d[0] + t[5] * d[1] + t[2] * d[2]);
-        }
-      }
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (!corr) drho[i] += mj * vdotr * F;
-      if (pair_j || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        if (!corr) drho[j] += mi * vdotr * F;
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, d[0], d[1], d[2]);
+  for (int n = 0; n < np; n++) {
+    const RockPair &p = pr[n];
+    const int i = p.i, j = p.j;
+    const TypePair &t2 = tp[type[i] * nt1 + type[j]];
+    const double *d = p.d;
+    const double F = p.F;
+    const double *A = q[i], *B = q[j];
+    const double mi = A[M];
+    const double mj = B[M];
+    double vdotr = (A[VX] - B[VX]) * d[0] + (A[VY] - B[VY]) * d[1];
+    if (ND == 3) vdotr += (A[VZ] - B[VZ]) * d[2];
+    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];    // as in pass 0
+    const double pv = monaghan_viscosity(vdotr, rsq, t2.h, t2.b1, t2.b2, t2.cbar, A[RHO], B[RHO]);
+    const double fn = fac(p.w, t2.iwdp);
+    double fv[3];
+    pair_momentum<ND, CORR>(A, B, d, mi * mj * F, fn, pv, fv);
+    f[i][0] += fv[0];
+    f[i][1] += fv[1];
+    f[i][2] += fv[2];
+    if (!CORR) drho[i] += mj * vdotr * F;
+    if (pair_j || j < nlocal) {
+      f[j][0] -= fv[0];
+      f[j][1] -= fv[1];
+      f[j][2] -= fv[2];
+      if (!CORR) drho[j] += mi * vdotr * F;
     }
-  };
-  if (dim == 2)
-    pass2(std::integral_constant<int, 2>{});
-  else
-    pass2(std::integral_constant<int, 3>{});
-  if (vflag_fdotr) virial_fdotr_compute();
-}
-
-/* ----------------------------------------------------------------------
-   inverse of a 3x3 matrix; false (b untouched) when det(a) < dmin (the matrix of a particle
-   with too few neighbours: no correction there)
-------------------------------------------------------------------------- */
-
-bool PairSPHRockDamage::invert3(const double a[3][3], double b[3][3], double dmin)
-{
-  const double c00 = a[1][1] * a[2][2] - a[1][2] * a[2][1];
-  const double c01 = a[1][2] * a[2][0] - a[1][0] * a[2][2];
-  const double c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
-  const double det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
-  if (!(det >= dmin)) return false;
-  const double id = 1.0 / det;
-  b[0][0] = c00 * id;
-  b[1][0] = c01 * id;
-  b[2][0] = c02 * id;
-  b[0][1] = (a[0][2] * a[2][1] - a[0][1] * a[2][2]) * id;
-  b[1][1] = (a[0][0] * a[2][2] - a[0][2] * a[2][0]) * id;
-  b[2][1] = (a[0][1] * a[2][0] - a[0][0] * a[2][1]) * id;
-  b[0][2] = (a[0][1] * a[1][2] - a[0][2] * a[1][1]) * id;
-  b[1][2] = (a[0][2] * a[1][0] - a[0][0] * a[1][2]) * id;
-  b[2][2] = (a[0][0] * a[1][1] - a[0][1] * a[1][0]) * id;
-  return true;
-}
-
-/* ----------------------------------------------------------------------
-   R = -eps sigma'_i / rho^2 for the positive principal stresses sigma'_i of the Cauchy stress c
-   (xx yy zz xy xz yz), rotated back; closed form when xz = yz = 0 (always in 2D), Jacobi otherwise
-------------------------------------------------------------------------- */
-
-void PairSPHRockDamage::artificial_stress(const double *c, double ir2, double *r) const
-{
-  const double e = -art_eps * ir2;
-  if (c[4] == 0.0 && c[5] == 0.0) {
-    const double mean = 0.5 * (c[0] + c[1]);
-    const double half = 0.5 * (c[0] - c[1]);
-    const double rad = sqrt(half * half + c[3] * c[3]);
-    const double l1 = mean + rad, l2 = mean - rad;
-    const double r1 = (l1 > 0.0) ? e * l1 : 0.0;
-    const double r2 = (l2 > 0.0) ? e * l2 : 0.0;
-    // R = r2 I + (r1 - r2) P1 with the projector P1 = (M - l2 I) / (l1 - l2) on l1's eigenvector
-    // (no trigonometry); a double eigenvalue has r1 = r2 and R = r1 I
-    if (rad > 0.0 && r1 != r2) {
-      const double q = (r1 - r2) / (2.0 * rad);
-      r[0] = r2 + q * (c[0] - l2);
-      r[1] = r2 + q * (c[1] - l2);
-      r[3] = q * c[3];
-    } else {
-      r[0] = r[1] = r1;
-      r[3] = 0.0;
-    }
-    r[2] = (c[2] > 0.0) ? e * c[2] : 0.0;
-    r[4] = r[5] = 0.0;
-    return;
+    if (evflag)
+      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fv[0], fv[1], fv[2], d[0], d[1], d[2]);
   }
-  double m[3][3];
-  full3(c, m);
-  double ev[3], evec[3][3];
-  MathEigen::jacobi3(m, ev, evec);    // eigenvector k is the column evec[.][k]
-  double out[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  for (int k = 0; k < 3; k++) {
-    if (ev[k] <= 0.0) continue;
-    const double rk = e * ev[k];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) out[a][b] += rk * evec[a][k] * evec[b][k];
-  }
-  r[0] = out[0][0];
-  r[1] = out[1][1];
-  r[2] = out[2][2];
-  r[3] = out[0][1];
-  r[4] = out[0][2];
-  r[5] = out[1][2];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -748,15 +604,14 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
       dp_one = val;
     iarg += 2;
   }
-  const double k_one = e_one / (3.0 * (1.0 - 2.0 * nu_one));
-  const double g_one = e_one / (2.0 * (1.0 + nu_one));
+  const Elastic el = elastic_from(e_one, nu_one, rho0_one);
   auto set_type = [&](int t) {
     rho0[t] = rho0_one;
     E[t] = e_one;
     nu[t] = nu_one;
-    K[t] = k_one;
-    G[t] = g_one;
-    cp[t] = sqrt((k_one + 4.0 * g_one / 3.0) / rho0_one);
+    K[t] = el.K;
+    G[t] = el.G;
+    cp[t] = el.cp;
   };
   for (int i = ilo; i <= ihi; i++) set_type(i);
   for (int j = jlo; j <= jhi; j++) set_type(j);
@@ -776,10 +631,11 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
   // the artificial stress normalises by W(dp): with dp = h instead of the spacing it is far too
   // strong for h > dx (seen: a water jet on a rock block blew up with h = 1.2 dx and no dp)
   if (dp_one < 0.0 && art_eps > 0.0 && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair coeff sph/rock-damage {} {}: no 'dp' (initial particle spacing) given, the "
-                   "artificial stress uses dp = h = {}; give 'dp' the spacing",
-                   arg[0], arg[1], h_one);
+    error->warning(
+        FLERR,
+        "Pair coeff sph/rock-damage {} {}: no 'dp' (initial particle spacing) given, the "
+        "artificial stress uses dp = h = {}; give 'dp' the spacing",
+        arg[0], arg[1], h_one);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -800,17 +656,17 @@ void PairSPHRockDamage::init_style()
                "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   neighbor->add_request(this);
 
-  // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use. Measured on the
-  // oscillating plate (bench/stability_map.py, docs/speed_accuracy.md): at h = 1.2 dp runs hold
-  // at 0.25 h/c_p and diverge at 0.3; at h = 1.5 dp they diverge at 0.25 h/c_p and hold at 0.2,
-  // i.e. the step is set by the spacing, 0.3 dp/c_p, once h exceeds 1.2 dp
+  // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use (cdsph_materials.h)
   double dtmax = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
-        const double dt = MIN(0.25 * h[i][j], 0.3 * dp[i][j]) / MAX(cp[i], cp[j]);
+        const double dt = rock_timestep(h[i][j], dp[i][j], MAX(cp[i], cp[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
       }
+  dt_limit = {dtmax,
+              fmt::format("sph/rock-damage: Courant limit min({} h, {} dp)/c_p = {:.6g} s",
+                          ROCK_COURANT_H, ROCK_COURANT_DP, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(
         lmp,
@@ -826,6 +682,20 @@ void PairSPHRockDamage::init_style()
   }
 }
 
+double PairSPHRockDamage::sound_speed(int phase, int type) const
+{
+  if (!allocated || (phase != ROCK && phase != DP) || type < 1 || type > atom->ntypes) return 0.0;
+  return cp[type];
+}
+
+double PairSPHRockDamage::max_smoothing_length() const
+{
+  double hmax = 0.0;
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++) hmax = MAX(hmax, h[i][i]);
+  return hmax;
+}
+
 double PairSPHRockDamage::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
@@ -837,10 +707,8 @@ double PairSPHRockDamage::init_one(int i, int j)
   cut[j][i] = cut[i][j];
   const int dim = domain->dimension;
   const double sig = kernel_sigma(kernel, dim);
-  double wd, dwd, w0;
-  shape(kernel, dp[i][j] / h[i][j], wd, dwd);
-  shape(kernel, 0.0, w0, dwd);
-  w_self = w0;
+  const double wd = kernel_shape(kernel, dp[i][j] / h[i][j]);
+  w_self = kernel_shape(kernel, 0.0);
   ihh[i][j] = ihh[j][i] = 1.0 / h[i][j];
   wfac[i][j] = wfac[j][i] = sig / pow(h[i][j], dim);
   ffac[i][j] = ffac[j][i] = sig / pow(h[i][j], dim + 2);
@@ -893,9 +761,10 @@ void PairSPHRockDamage::read_restart(FILE *fp)
     E[i] = t[1];
     nu[i] = t[2];
     if (E[i] > 0.0) {
-      K[i] = E[i] / (3.0 * (1.0 - 2.0 * nu[i]));
-      G[i] = E[i] / (2.0 * (1.0 + nu[i]));
-      cp[i] = sqrt((K[i] + 4.0 * G[i] / 3.0) / rho0[i]);
+      const Elastic el = elastic_from(E[i], nu[i], rho0[i]);
+      K[i] = el.K;
+      G[i] = el.G;
+      cp[i] = el.cp;
     }
   }
   read_pair_values(fp, n, setflag, {h, beta1, beta2, dp}, me, world, error);
@@ -906,14 +775,11 @@ void PairSPHRockDamage::read_restart(FILE *fp)
 
 void *PairSPHRockDamage::extract(const char *str, int &dim)
 {
+  // per-type material constants for scripts and fixes such as fix adapt; the CDSPH styles ask
+  // each other through CDSPH::PhysicsStyle and the typed accessors instead
   dim = 1;
   if (strcmp(str, "rho0") == 0) return (void *) rho0;
-  if (strcmp(str, "c0") == 0) return (void *) cp;    // speed check of fix cdsph/integrate
   if (strcmp(str, "K") == 0) return (void *) K;
-  if (strcmp(str, "smooth_request") == 0) {    // fix cdsph/fracture smooth yes sets it to 1
-    dim = 0;
-    return (void *) &smooth_wanted;
-  }
   if (strcmp(str, "G") == 0) return (void *) G;
   dim = 2;
   if (strcmp(str, "h") == 0) return (void *) h;    // smoothing length per type pair
@@ -954,16 +820,8 @@ void PairSPHRockDamage::unpack_reverse_comm(int n, int *list, double *buf)
     for (int k = 0; k < NACC; k++) acc[list[i]][k] += buf[m++];
 }
 
-void *PairSPHRockDamage::extract_peratom(const char *str, int &ncol)
-{
-  if (strcmp(str, "sigma_smooth") == 0) {
-    ncol = 7;
-    return (void *) ssm;
-  }
-  return nullptr;
-}
-
 double PairSPHRockDamage::memory_usage()
 {
-  return (double) nmax * (NACC + 20.0 + PK) * sizeof(double) + (double) maxpairs * sizeof(RockPair);
+  return (double) nmax * (NACC + 20.0 + RockRecord::SIZE) * sizeof(double) +
+      (double) maxpairs * sizeof(RockPair);
 }

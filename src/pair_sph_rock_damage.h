@@ -11,13 +11,14 @@ PairStyle(sph/rock-damage,PairSPHRockDamage);
 #ifndef LMP_PAIR_SPH_ROCK_DAMAGE_H
 #define LMP_PAIR_SPH_ROCK_DAMAGE_H
 
+#include "cdsph_interface.h"
 #include "pair.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairSPHRockDamage : public Pair {
+class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
  public:
   PairSPHRockDamage(class LAMMPS *);
   ~PairSPHRockDamage() override;
@@ -32,12 +33,22 @@ class PairSPHRockDamage : public Pair {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   void *extract(const char *, int &) override;
-  void *extract_peratom(const char *, int &) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+
+  // CDSPH::PhysicsStyle: c_p for IPs and DPs of a type with coefficients; the Courant limit
+  double sound_speed(int phase, int type) const override;
+  CDSPH::TimestepLimit timestep_limit() const override { return dt_limit; }
+
+  // for fix cdsph/fracture and fix cdsph/eps
+  double bulk_modulus(int type) const { return K[type]; }
+  double reference_density(int type) const { return rho0[type]; }
+  void request_smoothed_stress() { smooth_wanted = 1; }
+  double **smoothed_stress() const { return ssm; }    // 6 components + Shepard weight, local
+  double max_smoothing_length() const;
 
  protected:
   int kernel;
@@ -60,22 +71,15 @@ class PairSPHRockDamage : public Pair {
   double **acc;       // pass-1 sums (reverse-communicated): L raw (0-8), A (9-14), smoothed
                       // Cauchy stress (15-20) and its Shepard weight (21)
   double **cauchy;    // Cauchy stress -P I + S (6: xx yy zz xy xz yz), local and ghost
-  // pass-2 record per local and ghost rock particle: sigma/rho^2 (S), artificial stress R and
-  // the correction B (each xx yy zz xy xz yz, slots PK_S/PK_R/PK_B: the 2D components first),
-  // velocity, density, mass
-  enum { P_SXX, P_SYY, P_SXY, P_RXX, P_RYY, P_RXY, P_BXX, P_BYY, P_BXY, P_VX, P_VY, P_RHO, P_M,
-         P_VZ, P_SZZ, P_SXZ, P_SYZ, P_RZZ, P_RXZ, P_RYZ, P_BZZ, P_BXZ, P_BYZ, PK };
-  static constexpr int PK_S[6] = {P_SXX, P_SYY, P_SZZ, P_SXY, P_SXZ, P_SYZ};
-  static constexpr int PK_R[6] = {P_RXX, P_RYY, P_RZZ, P_RXY, P_RXZ, P_RYZ};
-  static constexpr int PK_B[6] = {P_BXX, P_BYY, P_BZZ, P_BXY, P_BXZ, P_BYZ};
+  // pass-2 record per local and ghost rock particle (layout: CDSPH::RockRecord)
   double **pk;
   struct TypePair {
     double h, b1, b2, cbar, iwdp;
   };
   std::vector<TypePair> tpair;
-  double **ssm;       // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
-  double *vol;        // m / rho
-  double **bcorr;     // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
+  double **ssm;      // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
+  double *vol;       // m / rho
+  double **bcorr;    // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
   int commflag;
   int smooth_wanted;    // 1: accumulate the smoothed stress (fix cdsph/fracture smooth yes)
 
@@ -86,10 +90,17 @@ class PairSPHRockDamage : public Pair {
   RockPair *pairs;
   int npairs, maxpairs;
 
+  CDSPH::TimestepLimit dt_limit;
+
   void allocate();
   void grow(int);
-  void artificial_stress(const double *c, double ir2, double *r) const;
-  static bool invert3(const double a[3][3], double b[3][3], double dmin);
+  template <int KER> void collect_pairs();
+  void cauchy_and_volume();
+  template <int ND> void accumulate();
+  void stress_rates();
+  void pack_records();
+  void type_pair_table();
+  template <int ND, bool CORR> void momentum();
 };
 
 }    // namespace LAMMPS_NS

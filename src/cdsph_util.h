@@ -1,0 +1,98 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CDSPH for LAMMPS: what every style of the package shares besides the physics: the view of
+   LAMMPS' x, v, f arrays, per-atom state lookup (fix property/atom) and restart I/O of per type
+   pair coefficients. The physics lives in cdsph_kernels.h, cdsph_materials.h, cdsph_phase.h,
+   cdsph_rock_terms.h, cdsph_fluid_terms.h, cdsph_contact.h and cdsph_strength.h.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_CDSPH_UTIL_H
+#define LMP_CDSPH_UTIL_H
+
+#include "atom.h"
+#include "cdsph_kernels.h"
+#include "cdsph_materials.h"
+#include "cdsph_phase.h"
+#include "error.h"
+#include "utils.h"
+
+#include <cstdio>
+#include <initializer_list>
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+namespace CDSPH {
+
+  // view of LAMMPS' contiguous x, v, f arrays for the hot loops
+  struct dbl3 {
+    double x, y, z;
+  };
+
+  // index of an optional per-atom custom vector (ncols 0) or array (ncols > 0) of fix
+  // property/atom, or -1 when it is missing, of another kind or size, or (need_ghost) not on ghosts
+  inline int find_custom_optional(Atom *atom, const char *name, int want_int, int ncols,
+                                  int need_ghost)
+  {
+    int flag, cols, ghost;
+    const int idx = atom->find_custom_ghost(name, flag, cols, ghost);
+    if (idx < 0 || flag != (want_int ? 0 : 1) || cols != ncols || (need_ghost && !ghost)) return -1;
+    return idx;
+  }
+
+  // look up a per-atom custom vector made by fix property/atom; error naming who needs it
+  inline int find_custom_or_die(Atom *atom, Error *error, const char *name, int want_int,
+                                const std::string &who, int need_ghost)
+  {
+    int flag, cols, ghost;
+    int idx = atom->find_custom_ghost(name, flag, cols, ghost);
+    const char *kind = want_int ? "i" : "d";
+    if (idx < 0 || flag != (want_int ? 0 : 1) || cols != 0)
+      error->all(FLERR,
+                 "{} requires the per-atom {} vector '{}': add e.g. "
+                 "'fix state all property/atom {}_{} ghost yes'",
+                 who, want_int ? "integer" : "floating-point", name, kind, name);
+    if (need_ghost && !ghost)
+      error->all(FLERR,
+                 "{} requires per-atom '{}' on ghost atoms: use 'ghost yes' in fix property/atom",
+                 who, name);
+    return idx;
+  }
+
+  // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values
+  inline void write_pair_values(FILE *fp, int n, int **setflag,
+                                std::initializer_list<double **> arrays)
+  {
+    std::vector<double> buf;
+    for (int i = 1; i <= n; i++)
+      for (int j = i; j <= n; j++) {
+        fwrite(&setflag[i][j], sizeof(int), 1, fp);
+        if (!setflag[i][j]) continue;
+        buf.clear();
+        for (auto a : arrays) buf.push_back(a[i][j]);
+        fwrite(buf.data(), sizeof(double), buf.size(), fp);
+      }
+  }
+
+  inline void read_pair_values(FILE *fp, int n, int **setflag,
+                               std::initializer_list<double **> arrays, int me, MPI_Comm world,
+                               Error *error)
+  {
+    std::vector<double> buf(arrays.size());
+    for (int i = 1; i <= n; i++)
+      for (int j = i; j <= n; j++) {
+        if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+        MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+        if (!setflag[i][j]) continue;
+        if (me == 0)
+          utils::sfread(FLERR, buf.data(), sizeof(double), buf.size(), fp, nullptr, error);
+        MPI_Bcast(buf.data(), (int) buf.size(), MPI_DOUBLE, 0, world);
+        int k = 0;
+        for (auto a : arrays) a[i][j] = buf[k++];
+      }
+  }
+
+}    // namespace CDSPH
+}    // namespace LAMMPS_NS
+
+#endif
