@@ -91,3 +91,15 @@ if(CDSPH_BUILD_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/cdsph_plugin.c
   set_target_properties(cdsphplugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
   add_dependencies(cdsphplugin lammps)
 endif()
+
+# unit tests of the sub-models (src/cdsph_*.h) with GoogleTest, as LAMMPS' unittest/ does:
+# build/cdsph_unit, run by tests/test_submodels.py
+find_package(GTest QUIET)
+if(GTest_FOUND)
+  add_executable(cdsph_unit "${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/test_submodels.cpp")
+  target_include_directories(cdsph_unit PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${CDSPH_LAMMPS_DIR}/src")
+  target_link_libraries(cdsph_unit PRIVATE lammps GTest::gtest GTest::gtest_main)
+  set_target_properties(cdsph_unit PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+else()
+  message(STATUS "GoogleTest not found: build/cdsph_unit (sub-model unit tests) is not built")
+endif()
