@@ -21,7 +21,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io, rock  # noqa: E402
+from cdsph import io, launch, physics  # noqa: E402
 
 E, NU, RHO0, SIGT_BED = 5.74696e9, 0.28, 2650.0, 1.18062e6    # the deck's defaults
 W, H = 0.0762, 0.1524
@@ -33,10 +33,10 @@ def main() -> int:
     ap.add_argument("--dx", type=float, default=0.002)
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="hfnoise"))
-    rock.run_deck(ROOT / "lammps-inputs" / "benchmarks" / "hydrofrac_intact.in", work,
-                  {"t_end": args.t, "dx": args.dx, "stress_dump": 1})
+    launch.run_deck(launch.BENCH / "hydrofrac_intact.in", work,
+                    {"t_end": args.t, "dx": args.dx, "stress_dump": 1})
     f = io.read_dump(work / "run.stress.dump")[-1]
-    K = E / (3 * (1 - 2 * NU))
+    K = physics.bulk_modulus(E, NU)
     p = K * (f["c_rh"] / RHO0 - 1)
     sxx, syy, sxy = -p + f["d2_S[1]"], -p + f["d2_S[2]"], f["d2_S[4]"]
     s1 = 0.5 * (sxx + syy) + np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2)

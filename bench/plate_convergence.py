@@ -19,9 +19,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import plots, rock  # noqa: E402
+from cdsph import launch, plots, rock  # noqa: E402
 
-DECK = ROOT / "lammps-inputs" / "benchmarks" / "oscillating_plate.in"
+DECK = launch.BENCH / "oscillating_plate.in"
 
 
 def main(argv=None) -> int:
@@ -35,8 +35,8 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for g in a.gradient:
             for dx in a.dx:
-                tab = rock.run_deck(DECK, Path(tmp) / f"{g}_{dx}", {"dx": dx, "t_end": a.t_end,
-                                                                    "gradient": g})
+                tab = launch.run_deck(DECK, Path(tmp) / f"{g}_{dx}", {"dx": dx, "t_end": a.t_end,
+                                                                      "gradient": g})
                 o = rock.oscillation(tab["time"], tab["tip_y"])
                 T = tab.header_value("period")
                 print(f"gradient {g:9s} dx {dx:g} (H/{round(0.02 / dx)}): period {o.period:.4f} s "

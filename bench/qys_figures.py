@@ -1,6 +1,6 @@
 """Figures and the results table of docs/qys.md from a finished QYS sweep.
 
-    mpirun -np 2 .venv/bin/python -m cdsph.qys sweep --outdir out/qys_sweep      # all 20
+    mpirun -np 2 .venv/bin/cdsph sweep --outdir out/qys_sweep      # all 20
     .venv/bin/python bench/qys_figures.py out/qys_sweep [docs/figures]
 
 Writes qys_geometry.png (the scene of four scenarios at t = 0), qys_summary.png (peak stress,
@@ -13,7 +13,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from cdsph import qys
+from cdsph import plots, qys
 
 
 def main(argv: list[str]) -> int:
@@ -24,13 +24,13 @@ def main(argv: list[str]) -> int:
     geo = {n: runs / f"{n}.dump" for n in ("qys_roof_0", "qys_bottom_30", "qys_left_60",
                                            "qys_right_90") if (runs / f"{n}.dump").exists()}
     if geo:
-        print("wrote", qys.plot_geometry(geo, figs / "qys_geometry.png"))
+        print("wrote", plots.qys_geometry(geo, figs / "qys_geometry.png"))
     results = [qys.analyse(d) for d in dats]
-    print("wrote", qys.plot_summary(results, figs / "qys_summary.png"))
+    print("wrote", plots.qys_summary(results, figs / "qys_summary.png"))
     for n in ("qys_roof_0", "qys_roof_45", "qys_bottom_0", "qys_bottom_60", "qys_left_0"):
         if (runs / f"{n}.dat").exists():
-            print("wrote", qys.plot_scenario(runs / f"{n}.dat", figs / f"{n}.png",
-                                             runs / f"{n}.dump"))
+            print("wrote", plots.qys_scenario(runs / f"{n}.dat", figs / f"{n}.png",
+                                              runs / f"{n}.dump"))
     rep = (runs / "report.md").read_text().splitlines() if (runs / "report.md").exists() else []
     for line in rep:
         if line.startswith("Command:") or line.startswith("|"):

@@ -27,8 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 spec = importlib.util.spec_from_file_location("qys_scaling", ROOT / "bench" / "qys_scaling.py")
 qys_scaling = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(qys_scaling)
-
-CP = 2400.0              # matrix P-wave speed (m/s): the deck's time step uses it
+CP = qys_scaling.CP      # matrix P-wave speed (m/s): the deck's time step uses it
 
 
 def main() -> int:

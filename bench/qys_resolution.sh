@@ -26,7 +26,7 @@ for dx in "${dxs[@]}"; do
 done
 "$top/.venv/bin/python" - "$out" "${args[@]}" <<'PY'
 import sys
-from cdsph import qys
+from cdsph import plots, qys
 out, pairs = sys.argv[1], [a.split("=", 1) for a in sys.argv[2:]]
 for dx, d in pairs:
     r = qys.analyse(d)
@@ -36,5 +36,5 @@ for dx, d in pairs:
           f"{s.t_PP:.3f} s, max disp {r.disp_max:.3f} m, cracked area "
           f"{(r.cracks_tensile + r.cracks_shear) * float(dx) ** 2:.0f} m2 "
           f"({r.cracks_tensile} tensile, {r.cracks_shear} shear)")
-print("wrote", qys.plot_resolution({float(dx): d for dx, d in pairs}, f"{out}/resolution.png"))
+print("wrote", plots.qys_resolution({float(dx): d for dx, d in pairs}, f"{out}/resolution.png"))
 PY

@@ -17,9 +17,7 @@ Measures; asserts nothing.
 from __future__ import annotations
 
 import argparse
-import os
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -28,23 +26,19 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io  # noqa: E402
+from cdsph import io, launch, physics  # noqa: E402
 
-QYS = ROOT / "lammps-inputs" / "qys"
-LMP = Path(os.environ.get("CDSPH_LMP", ROOT / "build" / "lmp"))    # CDSPH_LMP: another build
+CP = physics.p_wave_speed(12.0e9, 0.25, 2500.0)    # qys_scene.inc's matrix: 2400 m/s
 _MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
 
 
 def run(deck: str, dx: float, steps: int, np_: int, work: Path) -> dict:
-    dt = 0.25 * 1.2 * dx / 2400.0          # the deck's time step (matrix Courant limit)
+    """One run of ``deck`` (build/lmp, or $CDSPH_LMP: another build)."""
+    dt = 0.25 * 1.2 * dx / CP              # the deck's time step (matrix Courant limit)
     log = work / f"log.{dx}.{np_}"
-    cmd = [str(LMP), "-in", f"{deck}.in", "-var", "dx", str(dx), "-var", "t_balance",
-           str(20.5 * dt), "-var", "t_end", str(steps * dt), "-var", "out", str(work / "o"),
-           "-var", "t_dump", str(2 * steps * dt), "-log", str(log), "-screen", "none"]
-    if np_ > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(np_)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(cmd, cwd=QYS, env=env, check=True)
+    launch.run(f"{deck}.in", launch.QYS, {"dx": dx, "t_balance": 20.5 * dt, "t_end": steps * dt,
+                                          "out": work / "o", "t_dump": 2 * steps * dt},
+               log=log, np_=np_).check()
     lg = io.read_log(log)
     mem = [float(m) for m in _MEM.findall(log.read_text())]
     n, s, t = lg.atoms[-1], lg.steps[-1], lg.loop_times[-1]

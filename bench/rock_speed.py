@@ -15,15 +15,17 @@ the rock pair's two gradient modes. Measures; asserts nothing.
 from __future__ import annotations
 
 import argparse
-import os
 import re
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from cdsph import launch, physics  # noqa: E402
+
 STATE = ROOT / "lammps-inputs" / "cdsph_state.inc"
+CP = round(physics.p_wave_speed(6.0e9, 0.28, 2650.0))    # the rock's P-wave speed: 1701 m/s
 
 COMMON = """
 units si
@@ -54,16 +56,16 @@ set type 1 d_rho0 2650
 pair_style sph/rock-damage kernel cubic artstress 0.3 4 gradient {grad}
 pair_coeff * * 2650 6e9 0.28 $(1.2*{dx}) dp {dx}
 fix integrate all cdsph/integrate
-timestep $(0.25*1.2*{dx}/1701)
+timestep $(0.25*1.2*{dx}/{cp})
 run {steps}
 """
 
 STOCK = COMMON + """
 set type 1 sph/rho 2650
 pair_style sph/taitwater
-pair_coeff * * 2650 1701 1.0 $(2.4*{dx})
+pair_coeff * * 2650 {cp} 1.0 $(2.4*{dx})
 fix integrate all sph
-timestep $(0.25*1.2*{dx}/1701)
+timestep $(0.25*1.2*{dx}/{cp})
 run {steps}
 """
 
@@ -79,9 +81,7 @@ def run(text: str, work: Path, name: str) -> float:
     deck = work / f"{name}.in"
     deck.write_text(text)
     log = work / f"log.{name}"
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run([str(ROOT / "build" / "lmp"), "-in", str(deck), "-log", str(log), "-screen",
-                    "none"], check=True, env=env, cwd=work)
+    launch.run(deck, work, log=log, lmp=str(ROOT / "build" / "lmp")).check()
     pair, steps, atoms = pair_time(log)
     return pair / (steps * atoms)
 
@@ -97,9 +97,11 @@ def main(argv=None) -> int:
         best: dict[str, float] = {}
         for _ in range(a.repeat):
             for name, text in [
-                ("stock", STOCK.format(dx=a.dx, steps=a.steps)),
-                ("rock_corrected", ROCK.format(dx=a.dx, steps=a.steps, state=STATE, grad="corrected")),
-                ("rock_standard", ROCK.format(dx=a.dx, steps=a.steps, state=STATE, grad="standard")),
+                ("stock", STOCK.format(dx=a.dx, steps=a.steps, cp=CP)),
+                ("rock_corrected", ROCK.format(dx=a.dx, steps=a.steps, cp=CP, state=STATE,
+                                               grad="corrected")),
+                ("rock_standard", ROCK.format(dx=a.dx, steps=a.steps, cp=CP, state=STATE,
+                                              grad="standard")),
             ]:
                 t = run(text, work, name)
                 best[name] = min(best.get(name, t), t)

@@ -16,8 +16,6 @@ status 1 when any table differs.
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -26,10 +24,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io  # noqa: E402
+from cdsph import io, launch  # noqa: E402
 
-B = ROOT / "lammps-inputs" / "benchmarks"
-Q = ROOT / "lammps-inputs" / "qys"
+B = launch.BENCH
+Q = launch.QYS
 CASES = [
     ("ucs homogeneous (Monaghan art. stress, corrected)", B, "ucs_homogeneous.in",
      {"dx": 0.00508, "t_end": 0.004}),
@@ -45,12 +43,7 @@ CASES = [
 
 def run(lmp: str, folder: Path, deck: str, vars_: dict, work: Path) -> tuple[io.Table, float]:
     work.mkdir(parents=True, exist_ok=True)
-    cmd = [lmp, "-in", deck, "-log", str(work / "log"), "-screen", "none",
-           "-var", "out", str(work / "o")]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    subprocess.run(cmd, cwd=folder, env=env, check=True, stdout=subprocess.DEVNULL)
+    launch.run(deck, folder, {"out": work / "o", **vars_}, log=work / "log", lmp=lmp).check()
     return io.read_dat(work / "o.dat"), sum(io.read_log(work / "log").loop_times)
 
 

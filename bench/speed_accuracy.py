@@ -26,7 +26,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import tradeoff  # noqa: E402
+from cdsph import plots, tradeoff  # noqa: E402
 
 
 def main() -> int:
@@ -52,7 +52,7 @@ def main() -> int:
                 continue
             print(f"\n## {scene.title}\n\nreference: {scene.reference}\n")
             print(tradeoff.table(runs))
-            print("wrote", tradeoff.plot(scene, runs, figs / f"tradeoff_{name}.png"))
+            print("wrote", plots.error_cost(scene, runs, figs / f"tradeoff_{name}.png"))
         return 0
 
     figs = Path(args.figures)
@@ -85,7 +85,8 @@ def main() -> int:
             print(f"  {v.name:28s} coarsest dx within {100 * args.tol:g}% of every finer run: "
                   f"{c if c is not None else 'none in this sweep'}")
         tradeoff.save(runs, figs / "tradeoff.json")
-        print("wrote", tradeoff.plot(scene, runs, figs / f"tradeoff_{name}.png"), "\n", flush=True)
+        print("wrote", plots.error_cost(scene, runs, figs / f"tradeoff_{name}.png"), "\n",
+              flush=True)
     print(f"total {time.perf_counter() - t0:.0f} s")
     return 0
 

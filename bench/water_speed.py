@@ -17,31 +17,21 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import re
-import shutil
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io  # noqa: E402
+from cdsph import io, launch  # noqa: E402
 
-DECKS = ROOT / "lammps-inputs" / "benchmarks"
 _MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
 
 
 def run(deck, np_, vars_, work):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     log = work / f"log.{deck}.{np_}"
-    cmd = [str(ROOT / "build" / "lmp"), "-in", deck, "-log", str(log), "-screen", "none"]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = [shutil.which("mpirun"), "--oversubscribe", "-np", str(np_)] + cmd
-    subprocess.run(cmd, cwd=DECKS, env=env, check=True)
+    launch.run(deck, launch.BENCH, vars_, log=log, np_=np_, lmp=str(ROOT / "build" / "lmp")).check()
     mem = [float(m) for m in _MEM.findall(log.read_text())]
     return io.read_log(log), (mem[-1] * 2 ** 20 * np_ if mem else float("nan"))
 

@@ -13,21 +13,16 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import shutil
-import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 import numpy as np  # noqa: E402
 
-from cdsph import io, metrics, plots, reference  # noqa: E402
+from cdsph import io, launch, metrics, physics, plots, reference  # noqa: E402
 
-DECKS = ROOT / "lammps-inputs" / "benchmarks"
 HYDRO_DX = (0.1, 1 / 15, 0.04, 0.02)      # spacings that divide the 1 m column (the deck checks)
 FIG = ROOT / "docs" / "figures"
 A = 0.146
@@ -35,16 +30,10 @@ G = 9.81
 
 
 def run(deck, vars_, work, np_=1):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    """Run a benchmark deck with its log in ``work``; the wall time (s)."""
     work.mkdir(parents=True, exist_ok=True)
-    cmd = [str(ROOT / "build" / "lmp"), "-in", deck, "-log", str(work / "log.lammps"), "-screen", "none"]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = [shutil.which("mpirun"), "--oversubscribe", "-np", str(np_)] + cmd
-    t0 = time.time()
-    subprocess.run(cmd, cwd=DECKS, env=env, check=True)
-    return time.time() - t0
+    return launch.run(deck, launch.BENCH, vars_, log=work / "log.lammps", np_=np_,
+                      lmp=str(ROOT / "build" / "lmp")).check().wall
 
 
 def main():
@@ -100,7 +89,7 @@ def main():
                 run(deck, {"dx": dx, "t_end": 0.15, "out": w2 / "db"}, w2, args.np)
                 fr = io.read_dump(w2 / "db.final.dump")[-1]
                 wat = fr["type"] == 1
-                p = reference.tait_pressure(fr["c_rho"][wat], 1000.0, c0)
+                p = physics.tait_pressure(fr["c_rho"][wat], 1000.0, c0)
                 noise = metrics.spatial_pressure_noise(fr["x"][wat], fr["y"][wat], p, 4 * dx,
                                                        1000.0 * G * 2 * A)
                 res["dam_break"].append({"method": method, "a_over_dx": n, "dx": dx, "wall_s": wall,

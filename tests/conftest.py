@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
+
+from cdsph import launch
 
 ROOT = Path(__file__).resolve().parents[1]
 LMP = ROOT / "build" / "lmp"
@@ -62,34 +62,24 @@ def error_box(ntypes: int) -> str:
 
 
 def mpi_env():
-    env = dict(os.environ)
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-    env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-    env.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
-    return env
+    """The launch environment (root allowed) with oversubscription and no single-copy transport."""
+    return launch.mpi_env({"OMPI_MCA_rmaps_base_oversubscribe": "1",
+                           "OMPI_MCA_btl_vader_single_copy_mechanism": "none"})
 
 
 def run_lmp(deck, workdir, vars=None, np=1, check=True, stdin=None, cwd=None, timeout=900):
-    """Run ``lmp -in deck`` with index variables; the log goes to workdir/log.lammps.
-    Returns the CompletedProcess (stdout and stderr merged)."""
+    """Run ``lmp -in deck`` (None: the commands of ``stdin``) from ``cwd`` (default the benchmark
+    decks) with index variables; the log goes to workdir/log.lammps, the screen output is kept.
+    Returns a CompletedProcess (stdout and stderr merged in ``stdout``)."""
     if not LMP.exists():
         pytest.fail(f"{LMP} is missing: run scripts/setup.sh first")
     workdir = Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
-    cmd = [str(LMP), "-log", str(workdir / "log.lammps")]
-    if deck is not None:
-        cmd += ["-in", str(deck)]
-    for k, v in (vars or {}).items():
-        cmd += ["-var", k, str(v)]
-    if np > 1:
-        mpirun = shutil.which("mpirun")
-        cmd = [mpirun, "--oversubscribe", "-np", str(np)] + cmd
-    p = subprocess.run(cmd, cwd=str(cwd or BENCH), env=mpi_env(), input=stdin, text=True,
-                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
-    if check and p.returncode != 0:
-        raise AssertionError(f"lmp failed ({p.returncode}):\n{p.stdout[-4000:]}")
-    return p
+    r = launch.run(deck, cwd or BENCH, vars, log=workdir / "log.lammps", np_=np, screen=None,
+                   lmp=str(LMP), timeout=timeout, stdin=stdin, env=mpi_env())
+    if check and r.returncode != 0:
+        raise AssertionError(f"lmp failed ({r.returncode}):\n{r.output[-4000:]}")
+    return subprocess.CompletedProcess(r.cmd, r.returncode, stdout=r.output)
 
 
 def assert_lammps_error(workdir, commands, expected):

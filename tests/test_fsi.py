@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdsph import contact, fsi, io
+from cdsph import contact, fsi, io, physics
 
 from conftest import (BENCH, ROCK_BLOCK_2D, ROOT, SPH_2D, assert_lammps_error, error_box,
                       particle_state, run_lmp)
@@ -116,10 +116,9 @@ def test_eps_water_pressure_delete_at_time_and_restart(tmp_path):
     assert step[np.argmax(atoms < 400)] == 11
     fr = io.read_dump(tmp_path / "a.dump")[-1]
     w = fr["i_phase"] == 0
-    B = 20.0**2 * 1000 / 7
     assert w.sum() > 0 and np.allclose(fr["type"][w], 2)
     # the flaw water has not moved much in 20 steps: its density is still within 1e-4 of Tait(P)
-    assert np.allclose(fr["c_rh"][w], 1000 * (1 + p / B) ** (1 / 7), rtol=1e-4)
+    assert np.allclose(fr["c_rh"][w], physics.tait_density(p, 1000.0, 20.0), rtol=1e-4)
     n_after = int(atoms[-1])
     restart = f"""read_restart {tmp_path / 'a.restart'}
 include {STATE}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdsph import io, metrics, reference
+from cdsph import io, metrics, physics, reference
 
 from conftest import BENCH, run_lmp
 
@@ -56,7 +56,7 @@ def test_hydrostatic_noise_is_zero_for_exact_field():
     rho0, c0 = 1000.0, 40.0
     y = np.linspace(0.01, 0.99, 50)
     p = reference.hydrostatic_pressure(1.0 - y, rho0, c0)
-    rho = rho0 * (1 + p / reference.tait_B(rho0, c0)) ** (1 / 7)
+    rho = physics.tait_density(p, rho0, c0)
     assert metrics.hydrostatic_noise(y, rho, 1.0, rho0, c0, 0.02) < 1e-12
     rng = np.random.default_rng(1)
     noisy = rho * (1 + 1e-4 * rng.standard_normal(len(y)))

@@ -11,7 +11,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from cdsph import io, qys
+from cdsph import io, qys, report
 
 from conftest import ROOT, mpi_env, run_lmp
 
@@ -258,7 +258,7 @@ def test_main_scenario_full_run(tmp_path):
             cwd=QYS, timeout=3600)
     tab = io.read_dat(tmp_path / "qys_bottom_60.dat")
     assert abs(tab["time"][-1] - 2.0) < 0.01
-    path = qys.report([tmp_path / "qys_bottom_60.dat"], tmp_path / "rep")
+    path = report.qys_report([tmp_path / "qys_bottom_60.dat"], tmp_path / "rep")
     assert "qys_bottom_60" in path.read_text() and (tmp_path / "rep" / "qys_bottom_60.png").exists()
 
 

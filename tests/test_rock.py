@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdsph import io
+from cdsph import io, physics
 
 from conftest import ROCK_BLOCK_2D, ROOT, assert_lammps_error, error_box, run_lmp
 
 E, NU, RHO0 = 1.0e9, 0.25, 2500.0
-G = E / (2 * (1 + NU))
-K = E / (3 * (1 - 2 * NU))
+G = physics.shear_modulus(E, NU)
+K = physics.bulk_modulus(E, NU)
 DX = 0.01
 
 BLOCK = """
@@ -163,7 +163,7 @@ write_dump all custom {out} id i_phase i_crack d_wfac modify sort id format floa
 """
 
 C, PHI, T = 5.0e6, 30.0, 2.0e6
-UCS = 2 * C * np.cos(np.radians(PHI)) / (1 - np.sin(np.radians(PHI)))
+UCS = physics.mohr_coulomb_ucs(C, PHI)
 
 
 def fracture(tmp, name, p, s, extra="", np_=1):
@@ -247,7 +247,7 @@ def test_ucs_initial_slope_is_plane_strain_modulus(ucs_elastic):
     w = (e > 0.001) & (e < 0.004)
     assert w.sum() > 10
     slope = np.polyfit(e[w], s[w], 1)[0]
-    ref = 6.0e9 / (1 - 0.28 ** 2)
+    ref = physics.plane_strain_modulus(6.0e9, 0.28)
     assert abs(tab.header_value("E/(1-nu^2)") / ref - 1) < 1e-5
     assert abs(slope / ref - 1) < 0.07, slope / ref
     assert np.all(tab["cracks_tensile"] == 0) and np.all(tab["cracks_shear"] == 0)    # elastic
@@ -335,9 +335,7 @@ def test_rock_restart_mid_loading(tmp_path):
         assert np.abs(a[c] - b[c]).max() < 1e-10 * scale, c
     assert np.abs(a["d2_S[2]"]).max() > 1e6    # loaded
     # the platen travel kept counting across the restart: 800 steps at 0.5 m/s
-    e6, nu6, rho6 = 6.0e9, 0.28, 2650.0
-    cp = np.sqrt((e6 / (3 * (1 - 2 * nu6)) + 4 / 3 * e6 / (2 * (1 + nu6))) / rho6)
-    dt = 0.25 * 1.2 * 0.004 / cp
+    dt = 0.25 * 1.2 * 0.004 / physics.p_wave_speed(6.0e9, 0.28, 2650.0)
     # the top platen starts with the scene's smooth ramp of 2e-4 s, (1 - cos(pi t/T))/2: the travel
     # sums it step by step, across the restart (its clock is in the restart record)
     t = dt * np.arange(800)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdsph import io, rock
+from cdsph import calibration, io, launch, rock
 
 from conftest import BENCH, ROCK_BLOCK_2D, ROOT, SPH_2D, run_lmp
 
@@ -215,11 +215,11 @@ def test_calibrate_reaches_targets(tmp_path):
     within 2% (issue 3's target). Without the platen ramp (-var ramp 0) the UCS jumps by 5-8%
     between nearby strengths (the crack cascade moves to the next stress-wave crest) and no
     strength reaches 2%; then the calibration reports its best run as not converged."""
-    cal = rock.calibrate(BENCH / "ucs_intact.in", 6.12e9, 17.6e6, tmp_path, max_iter=10)
+    cal = calibration.calibrate(BENCH / "ucs_intact.in", 6.12e9, 17.6e6, tmp_path, max_iter=10)
     assert cal.converged, cal.history
     assert cal.c < 50e6 / 3    # the Table 1 strengths are far too high for the paper's response
     assert abs(cal.sigt / cal.c - 23.0 / 50.0) < 1e-9    # one strength factor for both
-    tab = rock.run_deck(BENCH / "ucs_intact.in", tmp_path / "check",
+    tab = launch.run_deck(BENCH / "ucs_intact.in", tmp_path / "check",
                         {"E": cal.E, "c": cal.c, "sigt": cal.sigt, "dt_out": 1e-6})
     r = rock.stress_strain(tab)
     assert abs(r.modulus / 6.12e9 - 1) < 0.02 and abs(r.ucs / 17.6e6 - 1) < 0.02, r

@@ -12,7 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import stability, tradeoff  # noqa: E402
+from cdsph import launch, stability, tradeoff  # noqa: E402
 
 BENCH = ROOT / "lammps-inputs" / "benchmarks"
 A = 0.146
@@ -106,13 +106,9 @@ def test_tradeoff_records_cost_error_and_failure(tmp_path):
 def test_hydrostatic_deck_refuses_dx_that_does_not_divide(tmp_path):
     """The sweep found that dx = 0.08 m (12.5 rows) was 6.5% off only because the lattice cut the
     column short; the deck now stops on such a dx with a message naming it."""
-    import subprocess
-
-    p = subprocess.run([tradeoff.lmp_binary(), "-in", "hydrostatic.in", "-var", "dx", "0.08",
-                        "-var", "out", str(tmp_path / "h"), "-log", "none"], cwd=BENCH,
-                       capture_output=True, text=True)
-    assert p.returncode != 0
-    assert "hydrostatic deck: dx = 0.08 must divide the depth" in p.stdout
+    r = launch.run("hydrostatic.in", BENCH, {"dx": 0.08, "out": tmp_path / "h"}, screen=None)
+    assert r.returncode != 0
+    assert "hydrostatic deck: dx = 0.08 must divide the depth" in r.output
 
 
 def test_converged_dx_picks_coarsest_within_tolerance():

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cdsph import io, metrics, reference
+from cdsph import io, metrics, physics, reference
 
 from conftest import BENCH, assert_lammps_error, error_box, run_lmp
 
@@ -58,7 +58,7 @@ def test_hydrostatic_pressure_within_one_percent(hydro_runs):
 def test_hydrostatic_reference_is_weight_of_water_above():
     """The deck's reference is g times the mass above the probe (exact, any compressibility)."""
     rho0, c0, H = 1000.0, 40.0, 1.0
-    B = c0 * c0 * rho0 / 7
+    B = physics.tait_B(rho0, c0)
     k = rho0 * G / B
     hc = 7 / (6 * k) * ((1 + k * H) ** (6 / 7) - 1)    # compressed surface height
     d = np.linspace(0.0, hc, 20001)
@@ -111,7 +111,7 @@ def test_less_pressure_noise_than_stock(dam_runs):
     for name in ("ours", "stock"):
         fr = dam_runs[f"{name}_0.15"][1]
         w = fr["type"] == 1
-        p = reference.tait_pressure(fr["c_rho"][w], 1000.0, C0_DAM)
+        p = physics.tait_pressure(fr["c_rho"][w], 1000.0, C0_DAM)
         noise[name] = metrics.spatial_pressure_noise(fr["x"][w], fr["y"][w], p, 4 * DX_DAM,
                                                      1000.0 * G * 2 * A)
     assert noise["ours"] < 0.05, noise

@@ -1,4 +1,4 @@
-"""Command-line entry point: ``cdsph <command> ...``."""
+"""Command-line entry point: ``cdsph <command> ...`` (``python -m cdsph.qys`` runs it too)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import io, metrics
+from . import io, metrics, sweep
 
 
 def _dam_break(args) -> int:
@@ -99,19 +99,19 @@ def _plate(args) -> int:
 
 
 def _calibrate(args) -> int:
-    from . import rock
+    from . import calibration
 
     extra = dict(kv.split("=", 1) for kv in args.var or [])
-    cal = rock.calibrate(args.deck, args.target_modulus, args.target_ucs, args.workdir,
-                         E0=args.E0, c0=args.c0, sigt0=args.sigt0, phi=args.phi, tol=args.tol,
-                         max_iter=args.max_iter, extra=extra, np_=args.np)
+    cal = calibration.calibrate(args.deck, args.target_modulus, args.target_ucs, args.workdir,
+                                E0=args.E0, c0=args.c0, sigt0=args.sigt0, phi=args.phi,
+                                tol=args.tol, max_iter=args.max_iter, extra=extra, np_=args.np)
     print(f"calibrated {args.deck} in {cal.iterations} runs ({'converged' if cal.converged else 'NOT converged'}): "
           f"E = {cal.E:.6g} Pa, c = {cal.c:.6g} Pa, sigma_t = {cal.sigt:.6g} Pa, phi = {cal.phi:g} deg "
           f"-> apparent modulus {cal.modulus:.5g} Pa ({100 * cal.modulus_error:+.2f}%), "
           f"UCS {cal.ucs:.5g} Pa ({100 * cal.ucs_error:+.2f}%)")
     print(f"  use: -var E {cal.E:.6g} -var c {cal.c:.6g} -var sigt {cal.sigt:.6g}")
     if args.json:
-        print("wrote", rock.write_calibration(cal, args.json))
+        print("wrote", calibration.write_calibration(cal, args.json))
     return 0 if cal.converged else 1
 
 
@@ -225,8 +225,9 @@ def _eps_plot(args) -> int:
 
 def _qys(args) -> int:
     from . import qys
+    from .report import qys_report
 
-    path = qys.report(args.dat, args.outdir, plots=not args.no_plots, command=args.command,
+    path = qys_report(args.dat, args.outdir, figures=not args.no_plots, command=args.command,
                       wall=args.wall)
     for r in qys.rank([qys.analyse(d) for d in args.dat]):
         s = r.stages
@@ -239,8 +240,14 @@ def _qys(args) -> int:
     return 0
 
 
-def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="cdsph", description="CDSPH for LAMMPS post-processing")
+def _sweep(args) -> int:
+    return sweep.main(args, prog=args.prog)
+
+
+def main(argv=None, prog: str = "cdsph") -> int:
+    """``cdsph <command> ...``; ``prog``: the name the command was started by (``python -m
+    cdsph.qys`` runs this too), for the usage and for the command the sweep's report records."""
+    p = argparse.ArgumentParser(prog=prog, description="CDSPH for LAMMPS post-processing")
     sub = p.add_subparsers(dest="cmd", required=True)
     d = sub.add_parser("dam-break", help="front against experiment, optional plot")
     d.add_argument("dat")
@@ -300,6 +307,10 @@ def main(argv=None) -> int:
     q.add_argument("--command", help="command that made the runs (written into the report)")
     q.add_argument("--wall", type=float, help="its wall time (s)")
     q.set_defaults(func=_qys)
+    sw = sub.add_parser("sweep", help="run QYS scenarios under one mpirun (mpi4py groups), "
+                        "then the report: mpirun -np N cdsph sweep ...")
+    sweep.add_arguments(sw)
+    sw.set_defaults(func=_sweep, prog=prog)
     c = sub.add_parser("calibrate", help="E and strength factor that give a target modulus and UCS")
     c.add_argument("--deck", required=True, help="a UCS deck, e.g. lammps-inputs/benchmarks/ucs_intact.in")
     c.add_argument("--target-modulus", type=float, default=6.12e9, help="Pa (paper: 6.12e9)")

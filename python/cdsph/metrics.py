@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import reference
+from . import physics, reference
 
 
 @dataclass
@@ -60,7 +60,7 @@ def hydrostatic_noise(y, rho, surface: float, rho0: float, c0: float, h: float,
     particles deeper than 2h (below the free-surface layer), divided by P_exact at the bottom.
     ``walls`` = (xlo, xhi, ylo) drops particles within 2h of the side walls and floor too."""
     y = np.asarray(y)
-    p = reference.tait_pressure(rho, rho0, c0)
+    p = physics.tait_pressure(rho, rho0, c0)
     depth = surface - y
     keep = depth > 2.0 * h
     if walls is not None and x is not None:
@@ -88,8 +88,7 @@ def spatial_pressure_noise(x, y, p, radius: float, p_scale: float, min_fill: flo
     pos[:, 1] = y - lo
     pairs, dist = self_capped_distance(pos, radius, box=None)
     i, j = pairs[:, 0], pairs[:, 1]
-    q = 2.0 * dist / radius
-    w = (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0)
+    w = physics.kernel_shape("wendland", physics.SUPPORT * dist / radius)[0]
     wsum = np.bincount(i, w, len(x)) + np.bincount(j, w, len(x))
     psum = np.bincount(i, w * p[j], len(x)) + np.bincount(j, w * p[i], len(x))
     count = np.bincount(i, minlength=len(x)) + np.bincount(j, minlength=len(x))

@@ -1,4 +1,5 @@
-"""Figures of the water benchmarks (matplotlib, Agg backend)."""
+"""Figures (matplotlib, Agg backend): the water, rock, contact and water-rock benchmarks, the QYS
+tunnel (qys_*), and error against cost of a speed-accuracy sweep."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from . import metrics, reference  # noqa: E402
+from . import io, metrics, physics, reference  # noqa: E402
 
 
 def _save(fig, out: str | Path) -> Path:
@@ -73,7 +74,7 @@ def hydrostatic(ours, out: str | Path, stock=None, dumps=None, params=None) -> P
         for (frame, lab), c in zip(dumps, ["C0", "C3"]):
             w = frame["type"] == 1
             d = surface - frame["y"][w]
-            p = reference.tait_pressure(frame["c_rho"][w], rho0, c0)
+            p = physics.tait_pressure(frame["c_rho"][w], rho0, c0)
             ax2.plot(d, p - reference.hydrostatic_pressure(d, rho0, c0), ".", ms=1.5, color=c,
                      label=lab)
         ax2.set_xlabel("depth (m)")
@@ -293,4 +294,218 @@ def eps_contours(frame, out: str | Path) -> Path:
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.legend(markerscale=6, fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    return _save(fig, out)
+
+
+# ------------------------------------------------------------------------------ QYS tunnel
+
+def _qys_frames(tab, dump, times) -> list:
+    """(time, frame) of the dump frames nearest to ``times`` (within 0.05 s), at most six."""
+    if dump is None or not Path(dump).exists():
+        return []
+    allf = io.read_dump(dump)
+    dt = tab.header_value("dt")
+    frames = []
+    for tt in times:
+        best = min(allf, key=lambda f: abs(f.step * dt - tt))
+        if abs(best.step * dt - tt) < 0.05:
+            frames.append((best.step * dt, best))
+    return frames[:6]
+
+
+def _qys_monitors(fig, gs, tab, side: str, st) -> list:
+    """The three monitor panels of qys_scenario (stress and displacement, cracks, cave pressure
+    and speed with TP1/PP/TP2); returns their main axes."""
+    from . import qys
+
+    t = tab["time"]
+    ax1 = fig.add_subplot(gs[0, 0:3])
+    name = "sigma_h" if side in ("roof", "bottom") else "sigma_v"
+    ax1.plot(t, qys.monitor_stress(tab, side) / 1e6, "k-", lw=1, label=name)
+    ax1.set_xlabel("time (s)")
+    ax1.set_ylabel(f"{name} (MPa)")
+    ax1b = ax1.twinx()
+    ax1b.plot(t, tab["disp"], "g-", lw=1)
+    ax1b.set_ylabel("displacement (m)", color="g")
+    ax2 = fig.add_subplot(gs[0, 4:7])
+    ax2.plot(t, tab["cracks_tensile"], color="#ff8c00", label="tensile")
+    ax2.plot(t, tab["cracks_shear"], color="#d62728", label="shear")
+    ax2.set_xlabel("time (s)")
+    ax2.set_ylabel("cracked particles")
+    ax2.legend(fontsize=7)
+    ax3 = fig.add_subplot(gs[0, 8:11])
+    ax3.plot(t, tab["cave_p"] / 1e6, "b-", lw=1)
+    ax3.set_xlabel("time (s)")
+    ax3.set_ylabel("cave pressure (MPa)", color="b")
+    ax3b = ax3.twinx()
+    ax3b.plot(t, tab["cave_v"], "r-", lw=1)
+    ax3b.set_ylabel("cave water speed (m/s)", color="r")
+    for lab, tt, val in (("TP1", st.t_TP1, st.p_TP1), ("TP2", st.t_TP2, st.p_TP2)):
+        if tt is not None:
+            ax3.plot([tt], [val / 1e6], "bo")
+            ax3.annotate(lab, (tt, val / 1e6), fontsize=7)
+    if st.t_PP is not None:
+        ax3b.plot([st.t_PP], [st.v_PP], "ro")
+        ax3b.annotate("PP", (st.t_PP, st.v_PP), fontsize=7)
+    return [ax1, ax2, ax3]
+
+
+def _qys_stage_bands(axes, st, t_end: float) -> None:
+    """Shade stages I-IV on each of ``axes`` and name them at the top."""
+    from . import qys
+
+    bounds = [0.0, st.t_II, st.t_III, st.t_IV]
+    shades = ["#ffffff", "#f0f0f0", "#e0e0ff", "#ffe0e0"]
+    for ax in axes:
+        for k in range(4):
+            if bounds[k] is None:
+                continue
+            nxt = [b for b in bounds[k + 1:] if b is not None]
+            ax.axvspan(bounds[k], nxt[0] if nxt else t_end, color=shades[k], zorder=0)
+            ax.text(bounds[k], ax.get_ylim()[1], " " + qys.STAGE_NAMES[k], fontsize=7, va="top")
+
+
+def qys_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = None,
+                 times=(0.25, 0.5, 1.0, 2.0)) -> Path:
+    """Figure like the paper's Figs. 8-16 for one QYS scenario: monitor stress and displacement,
+    crack counts, cave pressure and speed with TP1/PP/TP2 and the stages, and particle snapshots
+    (from ``dump``) near ``times``."""
+    from . import qys
+
+    side, _ = qys.parse(dat)
+    tab = io.read_dat(dat)
+    st = qys.detect(tab["time"], qys.monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
+                    disp=tab["disp"])
+    frames = _qys_frames(tab, dump, times)
+    ncol = max(3, len(frames))
+    fig = plt.figure(figsize=(max(3.2 * ncol, 12.0), 6.6 if frames else 3.3))
+    gs = fig.add_gridspec(2 if frames else 1, 12, wspace=0.6)
+    _qys_stage_bands(_qys_monitors(fig, gs, tab, side, st), st, tab["time"][-1])
+    for i, (tt, fr) in enumerate(frames):
+        w12 = 12 // max(len(frames), 1) if 12 % max(len(frames), 1) == 0 else 2
+        ax = fig.add_subplot(gs[1, i * w12:(i + 1) * w12])
+        x, y = fr["x"], fr["y"]
+        col = np.array(particle_colours(fr), dtype=object)
+        w = (np.abs(x - 35) < 20) & (np.abs(y - 35) < 20)
+        ax.scatter(x[w], y[w], c=list(col[w]), s=3.0, marker="s", linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_xlim(15, 55)
+        ax.set_ylim(15, 55)
+        ax.set_title(f"t = {tt:.2f} s", fontsize=8)
+        ax.tick_params(labelsize=6)
+    fig.suptitle(f"{Path(dat).stem}: stage {qys.STAGE_NAMES[st.stage - 1]} reached", fontsize=9)
+    return _save(fig, out)
+
+
+def qys_geometry(dumps: dict, out: str | Path) -> Path:
+    """The QYS scene as built at t = 0 (first frame of each dump, ``dumps`` = {title: path}): rock
+    matrix grey, bedding tan, water blue, boundary faces dark, the measuring circle red (from the
+    .dat beside the dump)."""
+    from . import qys
+
+    n = len(dumps)
+    fig, axs = plt.subplots(1, n, figsize=(4.2 * n, 4.4), squeeze=False)
+    for ax, (title, path) in zip(axs.flat, dumps.items()):
+        fr = io.read_dump(path)[0]
+        x, y = fr["x"], fr["y"]
+        col = np.array(particle_colours(fr), dtype=object)
+        col[(x < 0) | (x > 70) | (y < 0) | (y > 70)] = "#404040"
+        ax.scatter(x, y, c=list(col), s=2.2, marker="s", linewidths=0)
+        dat = Path(path).with_suffix(".dat")
+        if dat.exists():
+            xp, yp, rp = qys.probe(io.read_dat(dat))
+            ax.add_patch(plt.Circle((xp, yp), rp, fill=False, color="r", lw=1))
+        ax.set_aspect("equal")
+        ax.set_title(title, fontsize=8)
+        ax.tick_params(labelsize=6)
+    return _save(fig, out)
+
+
+def qys_summary(results: list, out: str | Path) -> Path:
+    """Peak monitor stress, largest displacement and cracks against dip, one line per side, of
+    the QYS runs ``results`` (cdsph.qys.Result)."""
+    from . import qys
+
+    fig, axs = plt.subplots(1, 3, figsize=(10, 3.2))
+    for side in qys.SIDES:
+        rs = sorted([r for r in results if r.side == side], key=lambda r: r.dip)
+        if not rs:
+            continue
+        d = [r.dip for r in rs]
+        axs[0].plot(d, [r.stages.s_peak / 1e6 for r in rs], "o-", label=side)
+        axs[1].plot(d, [r.disp_max for r in rs], "o-", label=side)
+        axs[2].plot(d, [r.cracks_tensile + r.cracks_shear for r in rs], "o-", label=side)
+    for ax, lab in zip(axs, ("peak monitor stress (MPa)", "largest displacement (m)",
+                             "cracked particles at the end")):
+        ax.set_xlabel("bedding dip (deg)")
+        ax.set_ylabel(lab)
+        ax.set_xticks(qys.DIPS)
+    axs[0].legend(fontsize=7)
+    return _save(fig, out)
+
+
+def qys_resolution(dats: dict, out: str | Path) -> Path:
+    """Monitors of one QYS scenario at several spacings, ``dats`` = {dx: path}: the resolution study
+    behind the decks' default dx (docs/qys.md)."""
+    from . import qys
+
+    fig, axs = plt.subplots(1, 4, figsize=(13, 3.0))
+    for dx, d in sorted(dats.items(), reverse=True):
+        side, _ = qys.parse(d)
+        tab = io.read_dat(d)
+        t = tab["time"]
+        lab = f"dx {dx} m"
+        axs[0].plot(t, qys.monitor_stress(tab, side) / 1e6, lw=1, label=lab)
+        axs[1].plot(t, tab["disp"], lw=1, label=lab)
+        axs[2].plot(t, (tab["cracks_tensile"] + tab["cracks_shear"]) * float(dx) ** 2, lw=1,
+                    label=lab)
+        axs[3].plot(t, qys.smooth(t, tab["cave_v"], 0.02), lw=1, label=lab)
+    for ax, yl in zip(axs, ("monitor stress (MPa)", "displacement (m)", "cracked area (m^2)",
+                            "cave water speed (m/s)")):
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(yl)
+    axs[0].legend(fontsize=7)
+    return _save(fig, out)
+
+
+# ------------------------------------------------------------------------------ speed and accuracy
+
+def error_cost(scene, runs, out: str | Path) -> Path:
+    """Error against cost of a cdsph.tradeoff sweep (wall seconds per run, log-log), one line per
+    method, dx labelled, failed runs drawn as crosses on the top edge."""
+    from matplotlib.ticker import NullFormatter
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ok = [r for r in runs if r.ok]
+    floor = min([r.abs_error for r in ok if r.abs_error > 0] or [1e-4]) / 3
+    top = max([r.abs_error for r in ok] or [1.0]) * 3
+    markers = "osD^v<>"
+    for k, v in enumerate(scene.variants):
+        rs = sorted((r for r in runs if r.variant == v.name), key=lambda r: r.wall)
+        good = [r for r in rs if r.ok]
+        style = dict(ls="--" if v.stock else "-", marker=markers[k % len(markers)], label=v.name)
+        if good:
+            line, = ax.plot([r.wall for r in good], [max(r.abs_error, floor) for r in good], **style)
+            for r in good:
+                lab = f"{r.dx:.3g}" + ("*" if abs(r.dx - scene.default_dx) < 1e-9 else "")
+                if scene.self_reference and r.error == 0.0:
+                    lab += " (reference)"
+                ax.annotate(lab, (r.wall, max(r.abs_error, floor)), textcoords="offset points",
+                            xytext=(4, 3), fontsize=7, color=line.get_color())
+            color = line.get_color()
+        else:
+            color = None
+        bad = [r for r in rs if not r.ok]
+        if bad:
+            ax.plot([r.wall for r in bad], [top] * len(bad), "x", ms=9, color=color,
+                    label=None if good else v.name + " (failed)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xlabel("wall time of the run on 1 core (s)")
+    ax.set_ylabel(f"|{scene.error_label}|")
+    ax.set_title(f"{scene.title}\nlabels: dx (m), * = deck default; x on top = run failed",
+                 fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
     return _save(fig, out)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import physics
+
 G = 9.81
 
 # Surge front of an a x 2a column, Z = x/a against T = t sqrt(2 g / a).
@@ -23,19 +25,11 @@ def ritter_front_speed(h0: float, g: float = G) -> float:
     return 2.0 * np.sqrt(g * h0)
 
 
-def tait_B(rho0: float, c0: float) -> float:
-    return c0 * c0 * rho0 / 7.0
-
-
-def tait_pressure(rho, rho0: float, c0: float):
-    return tait_B(rho0, c0) * ((np.asarray(rho) / rho0) ** 7 - 1.0)
-
-
 def hydrostatic_pressure(depth, rho0: float, c0: float, g: float = G):
     """Exact hydrostatic pressure of a Tait fluid at depth d below the free surface:
     dP/dd = rho g, rho = rho0 (1 + P/B)^(1/7)  =>  P = B ((1 + 6 k d / 7)^(7/6) - 1), k = rho0 g / B.
     Equals g times the mass above per unit area; rho0 g d to 0.3% for c0 = 40 m/s, H = 1 m."""
-    B = tait_B(rho0, c0)
+    B = physics.tait_B(rho0, c0)
     k = rho0 * g / B
     d = np.clip(np.asarray(depth, dtype=float), 0.0, None)
     return B * ((1.0 + 6.0 * k * d / 7.0) ** (7.0 / 6.0) - 1.0)

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import io
+from . import io, launch
 
 CLUMP_RATIO = 0.5
 CLUMP_FRACTION = 0.01
@@ -79,15 +79,13 @@ def run(deck: str | Path, folder: str | Path, vars_: dict, dx: float, workdir: s
                       f"write_dump all custom {out}.stab.dump id type x y z "
                       f"modify format float %.10g\n")
     log = workdir / f"{tag}.log"
-    from .tradeoff import run_lammps
-
-    run = run_lammps(driver, folder, {**vars_, "dx": dx, "out": out}, log, timeout=timeout,
+    run = launch.run(driver, folder, {**vars_, "dx": dx, "out": out}, log, timeout=timeout,
                      lmp=lmp)
-    rc, text, wall, logtext, errs = run.rc, run.output, run.wall, run.logtext, run.errors
-    warned = warning in logtext
+    warned = warning in run.logtext
     reason = ""
-    if rc != 0 or errs:
-        reason = errs[-1] if errs else f"exit {rc}: {text.strip()[-200:]}"
+    if not run.ok:
+        reason = run.message if run.errors else (f"exit {run.returncode}: "
+                                                 f"{run.output.strip()[-200:]}")
     ke_max, t_reached = float("nan"), float("nan")
     if log.exists():
         lg = io.read_log(log)
@@ -119,4 +117,4 @@ def run(deck: str | Path, folder: str | Path, vars_: dict, dx: float, workdir: s
     elif not reason:
         reason = "no final state written"
     return Outcome(label, {k: str(v) for k, v in vars_.items()}, not reason, reason, warned,
-                   ke_max, ke_bound, p01, frac, wall, t_reached)
+                   ke_max, ke_bound, p01, frac, run.wall, t_reached)

@@ -6,7 +6,8 @@ twin), a list of particle spacings, a list of method variants (``-var`` override
 into one relative error against the scene's analytic or experimental reference. Every run records
 its wall time, LAMMPS's loop time, particle-steps per second, whether it finished (a failed run
 keeps the last ERROR line of its log), and its error. ``bench/speed_accuracy.py`` drives this for
-the benchmark scenes and charts error against cost; any later deck can add a scene.
+the benchmark scenes and charts error against cost (cdsph.plots.error_cost); any later deck can
+add a scene.
 
     from cdsph import tradeoff
     runs = tradeoff.sweep(tradeoff.SCENES["hydrostatic"], workdir="tradeoff_runs")
@@ -17,24 +18,19 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
-import shutil
-import subprocess
-import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from . import contact, io, metrics, rock
+from . import contact, io, launch, metrics, physics, rock
 
-ROOT = Path(__file__).resolve().parents[2]
-BENCH = ROOT / "lammps-inputs" / "benchmarks"
-QYS = ROOT / "lammps-inputs" / "qys"
+BENCH = launch.BENCH
+QYS = launch.QYS
 A_DAM = 0.146                                  # dam-break column width (m), dam_break_scene.inc
 W_UCS = 0.0762                                 # UCS sample width (m), ucs_scene.inc
-MC_UCS = 2 * 50e6 * math.cos(math.radians(45)) / (1 - math.sin(math.radians(45)))  # 241.4 MPa
+MC_UCS = physics.mohr_coulomb_ucs(50e6, 45.0)    # 241.4 MPa, ucs_homogeneous.in's strengths
 
 
 @dataclass
@@ -178,57 +174,6 @@ SCENES: dict[str, Scene] = {
 
 # ---------------------------------------------------------------- running
 
-def lammps_errors(logtext: str, output: str) -> list[str]:
-    """LAMMPS's ERROR lines (they start the line), from the log first (``-screen none``), then
-    from the output. Not: the echo of an input line that contains the word, or Open MPI's
-    ORTE_ERROR_LOG (printed when a singleton calls MPI_Abort after a LAMMPS error)."""
-    errs = [ln.strip() for ln in logtext.splitlines() if ln.startswith("ERROR")]
-    if not errs:
-        errs = [ln.strip() for ln in output.splitlines() if ln.startswith("ERROR")]
-    return errs
-
-
-lmp_binary = rock.lmp_binary
-
-
-@dataclass
-class Launch:
-    """What one LAMMPS process left: exit status, its output, wall time, and its log's text."""
-
-    rc: int
-    output: str
-    wall: float
-    logtext: str
-    errors: list[str]
-
-
-def run_lammps(input_: str | Path, folder: str | Path, vars_: dict, log: Path, np_: int = 1,
-               timeout: float | None = None, lmp: str | None = None) -> Launch:
-    """Run ``lmp -in input_`` from ``folder`` (so that a deck's includes resolve) with ``-var``
-    overrides, its log in ``log`` and no screen output, under mpirun for ``np_`` > 1. A start-up
-    failure of Open MPI's singleton launcher (ORTE_ERROR_LOG before LAMMPS wrote a log, seen when
-    several start at once) is the launcher's, not the run's: tried again, up to three times."""
-    cmd = [lmp or lmp_binary(), "-log", str(log), "-screen", "none", "-in", str(input_)]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    if np_ > 1:
-        cmd = [shutil.which("mpirun") or "mpirun", "--oversubscribe", "-np", str(np_)] + cmd
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    for _ in range(3):
-        t0 = time.perf_counter()
-        try:
-            p = subprocess.run(cmd, cwd=folder, env=env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True, timeout=timeout)
-            rc, text = p.returncode, p.stdout
-        except subprocess.TimeoutExpired:
-            rc, text = -1, f"timed out after {timeout} s"
-        wall = time.perf_counter() - t0
-        if not ("ORTE_ERROR_LOG" in text and not log.exists()):
-            break
-    logtext = log.read_text(errors="replace") if log.exists() else ""
-    return Launch(rc, text, wall, logtext, lammps_errors(logtext, text))
-
-
 def run_one(scene: Scene, variant: Variant, dx: float, workdir: str | Path, np_: int = 1,
             extra: dict | None = None, timeout: float | None = None) -> Run:
     """Run one deck; a run LAMMPS stops (ERROR, NaN guard, lost atoms) is kept with its message."""
@@ -238,15 +183,13 @@ def run_one(scene: Scene, variant: Variant, dx: float, workdir: str | Path, np_:
     out = workdir / tag
     log = workdir / f"{tag}.log"
     vars_ = {**scene.common, **variant.vars, **(extra or {}), "dx": dx, "out": out}
-    run = run_lammps(variant.deck, scene.folder, vars_, log, np_=np_, timeout=timeout)
-    rc, text, wall, errs = run.rc, run.output, run.wall, run.errors
-    message = errs[-1] if errs else ("" if rc == 0 else text.strip()[-300:])
+    run = launch.run(variant.deck, scene.folder, vars_, log, np_=np_, timeout=timeout)
+    ok, message = run.ok, run.message
     lg = io.read_log(log) if log.exists() else None
     loop = sum(lg.loop_times) if lg else float("nan")
     atoms = lg.atoms[-1] if lg and lg.atoms else 0
     steps = sum(lg.steps) if lg else 0
     psteps = lg.particle_steps_per_second() if lg else float("nan")
-    ok = rc == 0 and not errs
     error = value = float("nan")
     if ok:
         try:
@@ -257,7 +200,7 @@ def run_one(scene: Scene, variant: Variant, dx: float, workdir: str | Path, np_:
         except Exception as exc:                        # noqa: BLE001 (reported, not hidden)
             ok, message = False, f"could not evaluate: {exc}"
     return Run(scene.name, variant.name, variant.stock, float(dx),
-               {k: str(v) for k, v in vars_.items() if k != "out"}, ok, message, wall, loop,
+               {k: str(v) for k, v in vars_.items() if k != "out"}, ok, message, run.wall, loop,
                atoms, steps, psteps, error, value)
 
 
@@ -345,54 +288,3 @@ def save(runs: list[Run], path: str | Path) -> Path:
 
 def load(path: str | Path, scene: str) -> list[Run]:
     return [Run(**d) for d in json.loads(Path(path).read_text())[scene]]
-
-
-def plot(scene: Scene, runs: list[Run], out: str | Path) -> Path:
-    """Error against cost (wall seconds per run, log-log), one line per method, dx labelled,
-    failed runs drawn as crosses on the top edge."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    ok = [r for r in runs if r.ok]
-    floor = min([r.abs_error for r in ok if r.abs_error > 0] or [1e-4]) / 3
-    top = max([r.abs_error for r in ok] or [1.0]) * 3
-    markers = "osD^v<>"
-    for k, v in enumerate(scene.variants):
-        rs = sorted((r for r in runs if r.variant == v.name), key=lambda r: r.wall)
-        good = [r for r in rs if r.ok]
-        style = dict(ls="--" if v.stock else "-", marker=markers[k % len(markers)], label=v.name)
-        if good:
-            line, = ax.plot([r.wall for r in good], [max(r.abs_error, floor) for r in good], **style)
-            for r in good:
-                lab = f"{r.dx:.3g}" + ("*" if abs(r.dx - scene.default_dx) < 1e-9 else "")
-                if scene.self_reference and r.error == 0.0:
-                    lab += " (reference)"
-                ax.annotate(lab, (r.wall, max(r.abs_error, floor)), textcoords="offset points",
-                            xytext=(4, 3), fontsize=7, color=line.get_color())
-            color = line.get_color()
-        else:
-            color = None
-        bad = [r for r in rs if not r.ok]
-        if bad:
-            ax.plot([r.wall for r in bad], [top] * len(bad), "x", ms=9, color=color,
-                    label=None if good else v.name + " (failed)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    from matplotlib.ticker import NullFormatter
-
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xlabel("wall time of the run on 1 core (s)")
-    ax.set_ylabel(f"|{scene.error_label}|")
-    ax.set_title(f"{scene.title}\nlabels: dx (m), * = deck default; x on top = run failed",
-                 fontsize=9)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    out = Path(out)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
-
