@@ -24,8 +24,9 @@ namespace LAMMPS_NS {
 namespace CDSPH {
 
   struct TimestepLimit {
-    double dt;           // largest stable time step (s); 0: this style sets none
-    std::string what;    // the rule and its numbers, for the log
+    double dt;              // largest stable time step (s); 0: this style sets none
+    double courant_time;    // h / c of the SPH styles (cdsph/timestep courant C: C h / c); 0: none
+    std::string what;       // the rule and its numbers, for the log
   };
 
   class PhysicsStyle {

@@ -11,6 +11,7 @@
 
 #include "version.h"
 
+#include "cdsph_timestep.h"
 #include "compute_sph_probe.h"
 #include "fix_cdsph_eps.h"
 #include "fix_cdsph_fracture.h"
@@ -55,6 +56,11 @@ static Fix *eps_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHLoad(lmp, argc, argv);
+}
+
+static Command *timestep_creator(LAMMPS *lmp)
+{
+  return new CDSPHTimestep(lmp);
 }
 
 static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
@@ -111,5 +117,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/probe";
   plugin.info = "CDSPH kernel-weighted pressure/density probe";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &probe_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "command";
+  plugin.name = "cdsph/timestep";
+  plugin.info =
+      "CDSPH time step: the smallest limit of the CDSPH pair styles, times a safety factor";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &timestep_creator;
   (*register_plugin)(&plugin, lmp);
 }

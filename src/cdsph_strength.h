@@ -37,8 +37,11 @@ namespace CDSPH {
     virtual const char *name() const = 0;
     // names of the per-type parameters, in the order of the 'strength' keyword, with units
     virtual std::vector<std::string> parameters() const = 0;
+    // the parameters as the 'strength' keyword takes them, e.g. "c phi sigma_t"
+    virtual std::string usage() const = 0;
     // set the parameters of type t; an empty string when they are valid, else what is wrong
-    virtual std::string set(int t, const double *p) = 0;
+    // with parameter number bad
+    virtual std::string set(int t, const double *p, int &bad) = 0;
     // ev: principal stresses, descending, tension positive; w: strength factor
     virtual int test(int t, const double *ev, double w) const = 0;
     // uniaxial compressive strength of type t at w = 1 (Pa), for logs and checks
@@ -56,11 +59,16 @@ namespace CDSPH {
     {
       return {"cohesion c (Pa)", "friction angle phi (degrees)", "tensile strength sigma_t (Pa)"};
     }
-    std::string set(int t, const double *p) override
+    std::string usage() const override { return "c phi sigma_t"; }
+    std::string set(int t, const double *p, int &bad) override
     {
+      bad = 0;
       if (p[0] < 0.0) return "cohesion must be >= 0 (Pa)";
+      bad = 1;
       if (p[1] < 0.0 || p[1] >= 90.0) return "friction angle must be in [0, 90) degrees";
+      bad = 2;
       if (p[2] < 0.0) return "tensile strength must be >= 0 (Pa)";
+      bad = -1;
       const double phi = p[1] * MathConst::MY_PI / 180.0;
       const double sp = sin(phi);
       cohesion[t] = p[0];

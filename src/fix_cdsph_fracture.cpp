@@ -80,12 +80,11 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       std::vector<double> p(np);
       for (int k = 0; k < np; k++) p[k] = utils::numeric(FLERR, arg[iarg + 2 + k], false, lmp);
       for (int i = lo; i <= hi; i++) {
-        const std::string bad = criterion->set(i, p.data());
+        int which = -1;
+        const std::string bad = criterion->set(i, p.data(), which);
         if (!bad.empty())
-          error->all(FLERR, "Fix cdsph/fracture strength ({}): {}, got {} {}", cname, bad,
-                     arg[iarg + 1],
-                     utils::join_words(
-                         std::vector<std::string>(arg + iarg + 2, arg + iarg + 2 + np), " "));
+          error->all(FLERR, "Fix cdsph/fracture strength: {}, got {}", bad,
+                     arg[iarg + 2 + (which >= 0 ? which : 0)]);
         typeset[i] = 1;
       }
       iarg += 2 + np;
@@ -125,8 +124,8 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
   int any = 0;
   for (int i = 1; i <= n; i++) any |= typeset[i];
   if (!any)
-    error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type {}' ({})",
-               utils::join_words(pnames, " "), cname);
+    error->all(FLERR, "Fix cdsph/fracture needs at least one 'strength type {}'",
+               criterion->usage());
 
   vector_flag = 1;
   size_vector = 2;

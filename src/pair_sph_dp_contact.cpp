@@ -49,7 +49,7 @@ using namespace CDSPH;
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
     Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
     phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
-    dt_limit({0.0, ""})
+    dt_limit({0.0, 0.0, ""})
 {
   single_enable = 0;
   restartinfo = 1;
@@ -323,7 +323,7 @@ void PairSPHDPContact::init_style()
   }
 
   // time step limit 0.2 sqrt(m_eff / k_n) of the stiffest, lightest contact in use (m_eff = m_i
-  // against a fixed boundary particle)
+  // against a fixed boundary particle; water takes no part)
   const int n = atom->ntypes;
   const double none = std::numeric_limits<double>::max();    // no atom of the type
   std::vector<double> mloc(n + 1, none), mmin(n + 1, none);
@@ -331,8 +331,10 @@ void PairSPHDPContact::init_style()
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int *phase = atom->ivector[phase_index];
-  for (int i = 0; i < atom->nlocal; i++)    // fixed boundary particles do not move: no mass
-    if (phase[i] != BOUNDARY) mloc[type[i]] = MIN(mloc[type[i]], rmass ? rmass[i] : mass[type[i]]);
+  // fixed boundary particles do not move (no mass) and water is no contact partner
+  for (int i = 0; i < atom->nlocal; i++)
+    if (phase[i] != BOUNDARY && phase[i] != WATER)
+      mloc[type[i]] = MIN(mloc[type[i]], rmass ? rmass[i] : mass[type[i]]);
   MPI_Allreduce(mloc.data(), mmin.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
   double dtmax = 0.0;
   for (int i = 1; i <= n; i++)
@@ -344,7 +346,7 @@ void PairSPHDPContact::init_style()
       const double dt = contact_timestep(meff, kn[i][j]);
       if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
     }
-  dt_limit = {dtmax,
+  dt_limit = {dtmax, 0.0,
               fmt::format("sph/dp-contact: contact limit {} sqrt(m_eff/k_n) = {:.6g} s",
                           CONTACT_STEP_FRACTION, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {

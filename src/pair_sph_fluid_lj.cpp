@@ -90,7 +90,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   commflag = COMM_XSPH;
   wall_list_build = -1;
   uniform_type = -1;
-  dt_limit = {0.0, ""};
+  dt_limit = {0.0, 0.0, ""};
   comm_forward = 5;
   comm_reverse = 6;
 }
@@ -933,14 +933,16 @@ void PairSPHFluidLJ::init_style()
                    xsph_eps);
 
   // Courant limit dt <= 0.15 h / c0 for the water types in use (cdsph_materials.h)
-  double dtmax = 0.0;
+  double dtmax = 0.0, tc = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
         const double dt = water_timestep(h[i][j], MAX(c0[i], c0[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
+        const double t = h[i][j] / MAX(c0[i], c0[j]);
+        if (tc == 0.0 || t < tc) tc = t;
       }
-  dt_limit = {dtmax,
+  dt_limit = {dtmax, tc,
               fmt::format("sph/fluid-lj: Courant limit {} h/c0 = {:.6g} s", WATER_COURANT, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(

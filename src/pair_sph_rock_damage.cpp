@@ -69,7 +69,7 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   commflag = COMM_S;
   bcorr = nullptr;
   smooth_wanted = 0;
-  dt_limit = {0.0, ""};
+  dt_limit = {0.0, 0.0, ""};
   comm_forward = 6;
   comm_reverse = NACC;
 }
@@ -657,14 +657,16 @@ void PairSPHRockDamage::init_style()
   neighbor->add_request(this);
 
   // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use (cdsph_materials.h)
-  double dtmax = 0.0;
+  double dtmax = 0.0, tc = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
         const double dt = rock_timestep(h[i][j], dp[i][j], MAX(cp[i], cp[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
+        const double t = h[i][j] / MAX(cp[i], cp[j]);
+        if (tc == 0.0 || t < tc) tc = t;
       }
-  dt_limit = {dtmax,
+  dt_limit = {dtmax, tc,
               fmt::format("sph/rock-damage: Courant limit min({} h, {} dp)/c_p = {:.6g} s",
                           ROCK_COURANT_H, ROCK_COURANT_DP, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {

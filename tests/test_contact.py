@@ -50,6 +50,9 @@ def test_stick_case_holds(tmp_path):
     assert st.travel < 5e-4, st
 
 
+# ck: the contact step as a fraction of sqrt(m/k_n) (m: the dropped particle on a fixed floor).
+# cdsph/timestep's rule takes 0.2 sqrt(m_eff/k_n) with m_eff = m/2 (the body's own type pair could
+# touch), so safety = ck / 0.2 * sqrt(2) gives dt = ck sqrt(m/k_n)
 @pytest.mark.parametrize("zeta,ck,tol", [(0.0, 0.05, 0.001), (0.2, 0.025, 0.01)])
 def test_particle_rebound_is_spring_dashpot(tmp_path, zeta, ck, tol):
     """One DP dropped 5 cm onto one floor particle: its restitution coefficient is that of a
@@ -61,7 +64,8 @@ def test_particle_rebound_is_spring_dashpot(tmp_path, zeta, ck, tol):
     -0.4% at ck 0.16, 0.1, 0.05, 0.025), and gravity during the 0.3 ms contact shifts e by about
     0.3%: 1% is the bound."""
     run_lmp(BENCH / "drop_block.in", tmp_path, {"out": tmp_path / "d", "body": "particle",
-                                               "kn": 4e6, "damp": zeta, "ck": ck})
+                                               "kn": 4e6, "damp": zeta,
+                                               "safety": ck / 0.2 * 2 ** 0.5})
     r = contact.rebound(io.read_dat(tmp_path / "d.dat"))
     ref = contact.restitution_linear_dashpot(zeta)
     assert abs(r.restitution / ref - 1) < tol, (r, ref)

@@ -275,8 +275,10 @@ def test_crack_counts_never_decrease(ucs_elastic):
      "Fix cdsph/fracture strength: friction angle must be in [0, 90) degrees, got 95"),
     ("fix f all cdsph/fracture strength 1 5e6 30 1e6 weibull 0 5",
      "Fix cdsph/fracture weibull: shape m must be > 0, got 0"),
+    ("fix f all cdsph/fracture criterion hoek-brown strength 1 5e6 30 1e6",
+     "Fix cdsph/fracture criterion: unknown criterion 'hoek-brown', expected one of: mohr-coulomb"),
     ("fix f all cdsph/fracture strength 1 5e6 30 1e6 smear 1",
-     "Fix cdsph/fracture: unknown keyword 'smear', expected strength, weibull, switch, smooth or every"),
+     "Fix cdsph/fracture: unknown keyword 'smear', expected criterion, strength, weibull, switch, smooth or every"),
 ])
 def test_bad_loading_and_fracture_input(tmp_path, cmds, expected):
     assert_lammps_error(tmp_path, BASE + cmds, expected)
@@ -291,7 +293,7 @@ variable kernel index cubic
 variable label string restart
 include ucs_scene.inc
 fix frac sample cdsph/fracture strength 1 ${{c}} ${{phi}} ${{sigt}} weibull 20 77
-timestep ${{dt}}
+cdsph/timestep
 run 400
 write_restart {out}/mid.restart
 run 400

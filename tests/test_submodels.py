@@ -118,3 +118,85 @@ run 20
     log = (tmp_path / "log.lammps").read_text()
     assert "the run is diverging at step 1" in log and "above the sound speed 20 m/s" in log, \
         log[-2000:]
+
+
+DECKS = ROOT / "lammps-inputs"
+STOCK = {"dam_break_stock.in", "hydrostatic_stock.in"}    # stock styles: no CDSPH rule applies
+
+
+def test_no_deck_computes_the_wave_speed_or_the_time_step():
+    """One time-step rule: no deck defines c_p or divides by it, and every deck of the CDSPH
+    styles takes its step from cdsph/timestep (the stock twins keep dt = cfl h/c0)."""
+    for f in sorted(DECKS.rglob("*.in")) + sorted(DECKS.rglob("*.inc")):
+        text = "\n".join(line.split("#")[0] for line in f.read_text().splitlines())
+        assert not re_search(r"variable\s+cp\s", text), f
+        assert "${cp}" not in text and "v_cp" not in text, f
+        if f.name in STOCK:
+            continue
+        assert not re_search(r"^\s*timestep\s", text), f"{f}: sets its own timestep"
+
+
+def re_search(pattern, text):
+    import re
+    return re.search(pattern, text, re.M)
+
+
+def test_timestep_rule_takes_the_smallest_limit(tmp_path):
+    """cdsph/timestep on a rock block (E 1 GPa, nu 0.25, rho0 2000: c_p = 774.597 m/s, h 1.2 dx,
+    dx 1 cm) resting on a contact floor: the rock's 0.25 h/c_p = 3.873e-6 s; with k_n = 1e10 the
+    contact's 0.2 sqrt(m_eff/k_n) takes over: m_eff = m = 0.2 kg against the fixed floor
+    (8.944e-7 s) when only block-floor pairs have a stiffness, m/2 (6.325e-7 s) when the block's
+    own type pair has one too (its particles can crack and touch); safety 0.5 halves it;
+    'courant 0.1' replaces the rock's limit by 0.1 h/c_p = 1.549e-6 s."""
+    def deck(kn, args="", own=0):
+        return SPH_2D + f"""
+variable dx equal 0.01
+region box block 0 0.4 -0.05 0.2 -0.5 0.5 units box
+create_box 2 box
+lattice sq ${{dx}} origin 0.5 0.5 0.0
+region r block 0 0.1 0 0.1 INF INF units box
+region f block 0 0.4 -0.03 0 INF INF units box
+create_atoms 1 region r
+create_atoms 2 region f
+mass * 0.2
+include ../cdsph_state.inc
+set type 1 i_phase 1
+set type 2 i_phase 3
+set group all d_rho0 2000
+set group all sph/rho 2000
+pair_style hybrid/overlay sph/rock-damage sph/dp-contact
+pair_coeff * * sph/rock-damage 2000 1e9 0.25 0.012 dp ${{dx}}
+pair_coeff * * sph/dp-contact {kn if own else 0} {kn if own else 0} 0.5 ${{dx}}
+pair_coeff 1 2 sph/dp-contact {kn} {kn} 0.5 ${{dx}}
+fix integrate all cdsph/integrate
+cdsph/timestep {args}
+print "DT $(dt:%.10g)"
+"""
+    def dt(kn, args="", own=0):
+        p = run_lmp(None, tmp_path / f"k{kn}{args.replace(' ', '')}{own}",
+                    stdin=deck(kn, args, own))
+        return float(p.stdout.split("DT ")[-1].split()[0])
+    rock = 0.25 * 0.012 / 774.5966692
+    assert dt(1e3) == pytest.approx(rock, rel=1e-8)
+    assert dt(1e10) == pytest.approx(0.2 * (0.2 / 1e10) ** 0.5, rel=1e-8)
+    assert dt(1e10, own=1) == pytest.approx(0.2 * (0.1 / 1e10) ** 0.5, rel=1e-8)
+    assert dt(1e10, "safety 0.5") == pytest.approx(0.1 * (0.2 / 1e10) ** 0.5, rel=1e-8)
+    assert dt(1e3, "courant 0.1") == pytest.approx(0.1 * 0.012 / 774.5966692, rel=1e-8)
+
+
+@pytest.mark.parametrize("args,expected", [
+    ("safety", "Illegal cdsph/timestep safety command: missing argument"),
+    ("safety -1", "cdsph/timestep safety: expected a number in (0, 10], got -1"),
+    ("courant 0", "cdsph/timestep courant: expected a number in (0, 10], got 0"),
+    ("speed 2", "cdsph/timestep: unknown keyword 'speed', expected safety or courant"),
+])
+def test_timestep_rule_bad_input(tmp_path, args, expected):
+    from conftest import assert_lammps_error, error_box
+    assert_lammps_error(tmp_path, error_box(1) + "pair_style zero 1.0\npair_coeff * *\n"
+                        f"cdsph/timestep {args}", expected)
+
+
+def test_timestep_rule_without_cdsph_styles(tmp_path):
+    from conftest import assert_lammps_error, error_box
+    assert_lammps_error(tmp_path, error_box(1) + "pair_style zero 1.0\npair_coeff * *\n"
+                        "cdsph/timestep", "no CDSPH pair style")

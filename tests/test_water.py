@@ -175,7 +175,7 @@ pair_coeff * * ${{rho0}} ${{c0}} ${{h}} alpha 0.02 mu 1.0e-3
 fix gravity water gravity ${{g}} vector 0 -1 0
 fix integrate all cdsph/integrate
 compute rho all sph/rho/atom
-timestep ${{dt}}
+cdsph/timestep courant ${{cfl}}
 run 150
 write_restart {out}/mid.restart
 run 150

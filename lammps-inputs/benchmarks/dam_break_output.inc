@@ -17,6 +17,5 @@ variable        dumpevery index 0
 if "${dumpevery} > 0" then "dump snap water custom ${dumpevery} ${out}.lammpstrj id type x y vx vy c_rho"
 thermo          $(ternary(round(0.05/v_dt)>1,round(0.05/v_dt),1))
 thermo_style    custom step time v_front v_height ke cpu
-timestep        ${dt}
 run             ${nsteps}
 write_dump      all custom ${out}.final.dump id type x y z vx vy vz c_rho modify sort id format float %.16g

@@ -17,8 +17,6 @@ variable        h equal ${hfac}*${dx}
 variable        B equal ${c0}^2*${rho0}/7
 variable        m equal ${rho0}*${dx}^2
 variable        cfl index 0.125                   # Courant number on h (0.2 diverges in the dam break)
-variable        dt equal ${cfl}*${h}/${c0}
-variable        nsteps equal round(${t_end}/${dt})
 variable        L equal 4*${a}
 variable        Ht equal 3*${a}
 variable        nl equal ceil(2*${hfac})            # wall layers: one kernel support

@@ -18,7 +18,6 @@ fix             out all print ${every} "${t} ${pb} ${pm}" append ${out}.dat scre
 compute         rho all sph/rho/atom
 thermo          $(ternary(round(0.1/v_dt)>1,round(0.1/v_dt),1))
 thermo_style    custom step time c_pb c_pm ke cpu
-timestep        ${dt}
 # settle: damp the acoustic start-up transient (quarter period 2H/c0 = 0.05 s at c0 = 40 m/s) with
 # a viscous drag of relaxation time 0.05 s for the first half, then run the second half undamped
 variable        gamma equal ${m}/0.05

@@ -1,6 +1,6 @@
 # Shared scene of hydrostatic.in and hydrostatic_stock.in: a 2D tank 1 m wide holding water
 # 1 m deep, three layers of fixed boundary particles (type 2) on the floor and sides.
-# Expects dx, t_end, out and hfac to be set; defines h, c0, rho0, B, m, dt, nsteps.
+# Expects dx, t_end, out and hfac to be set; defines h, c0, rho0, B, m and the Courant number cfl (the decks set dt = cfl h/c0 and nsteps).
 units           si
 dimension       2
 atom_style      sph
@@ -17,8 +17,6 @@ variable        h equal ${hfac}*${dx}             # smoothing length (support 2h
 variable        B equal ${c0}^2*${rho0}/7
 variable        m equal ${rho0}*${dx}^2           # per unit thickness (2D)
 variable        cfl index 0.125                   # Courant number on h (0.2 diverges in the dam break)
-variable        dt equal ${cfl}*${h}/${c0}
-variable        nsteps equal round(${t_end}/${dt})
 
 # dx must divide the depth and the width: a lattice that does not fit leaves the column short
 # of its reference mass (dx = 0.08 m, 12.5 rows: +6.5% at the bottom probe)

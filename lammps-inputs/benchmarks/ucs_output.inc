@@ -5,6 +5,10 @@ variable        strain equal -f_ltop[2]/${H}
 variable        stress equal 0.5*(f_ltop+f_lbot)
 variable        nt equal f_frac[1]
 variable        ns equal f_frac[2]
+# time step: the one rule of cdsph/timestep (the smallest limit the pair styles report, in the log)
+cdsph/timestep
+variable        dt equal dt
+variable        nsteps equal round(${t_end}/${dt})
 variable        dt_out index 2.0e-5                # output interval (s); calibration uses 1e-6
 variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
 print           "# ${label}: 76.2 x 152.4 mm, dx = ${dx} m, h = ${h} m, E = ${E} Pa, nu = ${nu}, c = ${c} Pa, phi = ${phi} deg, sigma_t = ${sigt} Pa, v = ${v_load} m/s" file ${out}.dat screen no
@@ -12,5 +16,4 @@ print           "# plane-strain modulus E/(1-nu^2) = $(v_E/(1-v_nu^2):%.6g) Pa; 
 fix             out all print ${every} "${t} ${strain} ${stress} ${nt} ${ns}" append ${out}.dat screen no title "# time strain stress cracks_tensile cracks_shear"
 thermo          $(ternary(round(1.0e-3/v_dt)>1,round(1.0e-3/v_dt),1))
 thermo_style    custom step time v_strain v_stress v_nt v_ns cpu
-timestep        ${dt}
 run             ${nsteps}

@@ -27,9 +27,6 @@ variable        phi index 45.0                    # Table 1 friction angle (deg)
 variable        sigt index 23.0e6                 # Table 1 tensile strength (Pa)
 variable        v_load index 0.5
 variable        h equal ${hfac}*${dx}
-variable        cp equal sqrt((${E}/(3*(1-2*${nu}))+4/3*${E}/(2*(1+${nu})))/${rho0})
-variable        dt equal 0.25*${h}/${cp}
-variable        nsteps equal round(${t_end}/${dt})
 variable        m equal ${rho0}*${dx}^2
 variable        pt equal 3*${dx}                  # platen thickness
 

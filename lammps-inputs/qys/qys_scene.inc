@@ -43,7 +43,8 @@
 #   (infinite strength) and a viscous drag that takes the servo's stress waves out, until both
 #   servos have stopped; (2) drag off, strengths on, time reset to 0; (3) the tunnel is excavated
 #   (fix cdsph/eps delete) at t = 0 and the run goes on to t_end.
-# Time step: 0.25 h / c_p of the matrix (2400 m/s), or the DP contact limit if smaller. The paper's
+# Time step: cdsph/timestep, 0.25 h / c_p of the matrix (2400 m/s), or the DP contact limit if
+#   smaller. The paper's
 #   5e-5 s at dx 0.2 m is a Courant number of 0.6 (paper-notes.md): not copied.
 units           si
 dimension       2
@@ -114,15 +115,10 @@ variable        h equal ${hfac}*${dx}
 variable        hw equal ${hfac_w}*${dx}
 variable        m equal ${rho_r}*${dx}^2
 variable        pt equal 3*${dx}                  # boundary thickness
-variable        K1 equal ${E1}/(3*(1-2*${nu1}))
+variable        K1 equal ${E1}/(3*(1-2*${nu1}))   # bulk moduli of the stress monitor below
 variable        K2 equal ${E2}/(3*(1-2*${nu2}))
-variable        cp equal sqrt((${K1}+4/3*${E1}/(2*(1+${nu1})))/${rho_r})
-variable        dt0 equal 0.25*${h}/${cp}
 variable        kn1 equal ${kfac}*${E1}
 variable        kn2 equal ${kfac}*${E2}
-variable        dtk equal 0.2*sqrt(0.5*${m}/${kn1})
-variable        dt equal ternary(${dtk}<${dt0},${dtk},${dt0})
-variable        nsteps equal round(${t_end}/${dt})
 
 region          box block -5 75 -5 75 -0.5 0.5 units box
 create_box      3 box
@@ -191,7 +187,11 @@ fix             lrgt rgt cdsph/load servo x + target ${sh} gain ${gain} vmax ${v
                 tol 0.01 hold 200 tangential free
 # drag of relaxation time tau (the period of the domain's fundamental mode is 4 L / c_p = 0.12 s)
 fix             drag rock viscous $(v_m/v_tau)
-timestep        ${dt}
+# time step: the one rule (cdsph/timestep, in the log): min(0.25 h, 0.3 dx)/c_p of the matrix
+# or the DP-DP contact limit 0.2 sqrt(m_eff/k_n), m_eff = m/2, whichever is smaller
+cdsph/timestep
+variable        dt equal dt
+variable        nsteps equal round(${t_end}/${dt})
 variable        t equal time
 variable        s_top equal f_ltop[1]
 variable        s_rgt equal f_lrgt[1]

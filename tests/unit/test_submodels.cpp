@@ -78,8 +78,8 @@ TEST(Kernels, DerivativeAndSupport)
       const double h = 1.3;
       for (double q : {0.2, 0.7, 0.999, 1.0, 1.4, 1.9}) {
         const double r = q * h, e = 1e-6 * h;
-        const double num = (kernel_w(kernel, dim, r + e, h) - kernel_w(kernel, dim, r - e, h)) /
-            (2.0 * e);
+        const double num =
+            (kernel_w(kernel, dim, r + e, h) - kernel_w(kernel, dim, r - e, h)) / (2.0 * e);
         EXPECT_NEAR(kernel_dw(kernel, dim, r, h), num, 1e-6 * std::fabs(num) + 1e-9);
       }
       EXPECT_EQ(kernel_w(kernel, dim, 2.0 * h, h), 0.0);
@@ -99,8 +99,8 @@ TEST(Materials, Tait)
     const double p = tait_pressure(rho, rho0, B);
     EXPECT_NEAR(tait_density(p, rho0, B), rho, 1e-9 * rho);
     const double e = 1e-4;
-    const double drdp = (tait_density(p + e * B, rho0, B) - tait_density(p - e * B, rho0, B)) /
-        (2.0 * e * B);
+    const double drdp =
+        (tait_density(p + e * B, rho0, B) - tait_density(p - e * B, rho0, B)) / (2.0 * e * B);
     EXPECT_NEAR(tait_hydrostatic_slope(rho, rho0, B, p), -rho0 * drdp, 1e-6 * rho0 * drdp);
   }
   // small-density-change limit: dP/drho = c0^2
@@ -231,9 +231,12 @@ TEST(Strength, MohrCoulombKnownStates)
   mc->resize(2);
   const double c = 4.0e6, phi = 30.0, st = 1.5e6;
   const double p[3] = {c, phi, st};
-  EXPECT_EQ(mc->set(1, p), "");
+  int which = -2;
+  EXPECT_EQ(mc->set(1, p, which), "");
+  EXPECT_EQ(which, -1);
   const double bad[3] = {c, 95.0, st};
-  EXPECT_NE(mc->set(2, bad), "");
+  EXPECT_NE(mc->set(2, bad, which), "");
+  EXPECT_EQ(which, 1);
   const double sp = std::sin(phi * M_PI / 180.0), N = (1 + sp) / (1 - sp);
   const double ucs = 2.0 * c * std::cos(phi * M_PI / 180.0) / (1.0 - sp);
   EXPECT_NEAR(mc->ucs(1), ucs, 1e-6 * ucs);
@@ -265,7 +268,9 @@ TEST(Contact, SpringDashpotClosedForm)
     const double w = std::sqrt(k / meff), wd = w * std::sqrt(1.0 - zeta * zeta);
     const double dt = M_PI / w / 2000.0;
     double u = 0.0, v = v0, umax = 0.0, t = 0.0, tout = -1.0;    // overlap and its rate
-    auto force = [&](double uu, double vv) { return normal_force(k, uu, zeta, meff, -vv); };
+    auto force = [&](double uu, double vv) {
+      return normal_force(k, uu, zeta, meff, -vv);
+    };
     double f = force(u, v);
     for (int n = 0; n < 10000 && tout < 0.0; n++) {
       v -= 0.5 * dt * f / meff;
