@@ -33,6 +33,7 @@
 #include "pair_sph_fluid_lj.h"
 
 #include "atom.h"
+#include "cdsph_coupling.h"
 #include "cdsph_fluid_terms.h"
 #include "cdsph_util.h"
 #include "comm.h"
@@ -328,13 +329,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     if (rsq >= cutsq[wt][ft]) continue;
     double ww, dw;
     shape_q<KERNEL>(sqrt(rsq * ihsq[wt][ft]), ww, dw);
-    double *s = wsum[w];
-    s[0] += ww;
-    s[1] += pres[f] * ww;
-    s[2] += rho[f] * (g[0] * dx + g[1] * dy + g[2] * dz) * ww;
-    s[3] += v[f][0] * ww;
-    s[4] += v[f][1] * ww;
-    s[5] += v[f][2] * ww;
+    shepard_add(wsum[w], ww, pres[f], rho[f], g[0] * dx + g[1] * dy + g[2] * dz, v[f]);
   }
 
   if (newton_pair) {
@@ -349,19 +344,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
       continue;
     }
     const int t = type[i];
-    const double *s = wsum[i];
-    double p = 0.0;
-    if (s[0] > 0.0) {
-      // no-slip velocity 2 v_s - Shepard(v_f) (fixed walls: v_s = 0)
-      p = (s[1] + s[2]) / s[0];
-      wvel[i][0] = 2.0 * v[i][0] - s[3] / s[0];
-      wvel[i][1] = 2.0 * v[i][1] - s[4] / s[0];
-      wvel[i][2] = 2.0 * v[i][2] - s[5] / s[0];
-    } else
-      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;
-    if (p < 0.0) p = 0.0;    // solids push, never pull
-    pres[i] = p;
-    pk[i].rho = (p > 0.0) ? tait_density(p, rho0[t], B[t]) : rho0[t];
+    pres[i] = solid_state(wsum[i], v[i], rho0[t], B[t], pk[i].rho, wvel[i]);
     if (phase[i] == BOUNDARY) rho[i] = pk[i].rho;    // for output; walls are not integrated
   }
   commflag = COMM_WALLSTATE;
@@ -375,7 +358,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     pk[i].irho = 1.0 / pk[i].rho;
     pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
     pk[i].hrho = 0.0;
-    pk[i].m *= pk[i].rho / rref;
+    pk[i].m = solid_mass(pk[i].m, pk[i].rho, rref);
   }
 }
 

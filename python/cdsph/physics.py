@@ -1,6 +1,6 @@
 """Physics formulas of the package, written once for the analysis, the tests and the benchmarks:
 elastic moduli and the P-wave speed, the Tait equation of state, the Mohr-Coulomb strength, and the
-two SPH kernels exactly as src/cdsph_kernel.h defines them. Angles are in degrees; every function
+two SPH kernels exactly as src/cdsph_kernels.h and src/cdsph_materials.h define them. Angles are in degrees; every function
 takes numbers or numpy arrays."""
 
 from __future__ import annotations
