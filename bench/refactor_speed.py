@@ -4,23 +4,31 @@ scenario (rock, contact, water) and the water alone, beside the stock fluid.
 
     .venv/bin/python bench/refactor_speed.py --old OLD/build/lmp [--old-decks OLD/lammps-inputs]
                                              [--rounds 5] [--np 1] [--paired]
+    .venv/bin/python bench/refactor_speed.py --old OLD/build/lmp --old-decks ... --instructions
 
 The old binary runs the decks of --old-decks (a checkout of the old revision: `git worktree add
 OLD <rev>`; needed when the decks changed with the code, as with cdsph/timestep), the new one
 this checkout's. Runs alternate old, new, new, old, ... so that drifts of the machine's speed
 cancel; each scene's loop time (the timed run, from the log) gives, per round, the ratio
-t_old / t_new (> 1: the new build is faster). With --paired the old and the new run of a round
+t_old / t_new (> 1: the new build is faster); the median of these and the ratio of each
+build's fastest run are printed. With --paired the old and the new run of a round
 start together, one per core (--np 1 on a machine with two or more cores): both meet the same
 load of the machine at the same time, which on a shared VM whose speed drifts by 30% from one
 minute to the next is the steadier comparison. Prints the median and the range over the rounds,
 and for the water the rate of ours against stock pair sph/taitwater (new build, same particles).
-Measures; asserts nothing.
+With --instructions each build runs the QYS scene once under valgrind's callgrind (no timing:
+the number of instructions executed, which the machine's load does not change) and the script
+prints the total and the instructions of the CDSPH styles' functions, old and new. Measures;
+asserts nothing.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
+import shutil
 import statistics
+import subprocess
 from concurrent.futures import ThreadPoolExecutor
 import sys
 import tempfile
@@ -51,6 +59,23 @@ def loop_time(lmp: str, decks: Path, scene, work: Path, np_: int) -> tuple[float
     return lg.loop_times[-1], lg.atoms[-1] * lg.steps[-1]
 
 
+def instructions(lmp: str, decks: Path, scene, work: Path) -> dict:
+    """Instructions (callgrind Ir) of one run of ``scene``: 'total' and per CDSPH function."""
+    _, sub, deck, vars_ = scene
+    work.mkdir(parents=True, exist_ok=True)
+    out = work / "callgrind.out"
+    cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"]
+    cmd += launch.command(deck, {**vars_, "out": work / "o"}, log=work / "log", lmp=lmp)
+    subprocess.run(cmd, cwd=decks / sub, env=launch.mpi_env(), check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    text = subprocess.run(["callgrind_annotate", str(out)], capture_output=True, text=True).stdout
+    res = {"total": int(re.search(r"^summary: (\d+)", out.read_text(), re.M).group(1))}
+    for m in re.finditer(r"^\s*([\d,]+) \([^)]*\)\s+\S*?:(?:\w+ )?"
+                         r"(LAMMPS_NS::(?:PairSPH|FixCDSPH)\w*::\w+(?:<[^>]*>)?)", text, re.M):
+        res[m.group(2)] = res.get(m.group(2), 0) + int(m.group(1).replace(",", ""))
+    return res
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--old", required=True, help="the old lmp binary")
@@ -60,9 +85,27 @@ def main() -> int:
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--paired", action="store_true", help="old and new at the same time")
+    ap.add_argument("--instructions", action="store_true",
+                    help="count instructions with valgrind instead of timing")
     a = ap.parse_args()
     builds = {"old": (a.old, Path(a.old_decks)), "new": (a.new, launch.INPUTS)}
+    if a.instructions:
+        if not shutil.which("valgrind"):
+            sys.exit("--instructions needs valgrind (apt-get install valgrind)")
+        scene = (SCENES[0][0], SCENES[0][1], SCENES[0][2],
+                 {**SCENES[0][3], "dx": 2.0, "t_end": 0.05})
+        with tempfile.TemporaryDirectory() as tmp:
+            ir = {b: instructions(*builds[b], scene, Path(tmp) / b) for b in builds}
+        print(f"instructions executed, {scene[0]} at dx 2 m, 0.05 s (callgrind):")
+        print(f"  {'total':60s} old {ir['old']['total']:.4g}  new {ir['new']['total']:.4g}  "
+              f"new/old {ir['new']['total'] / ir['old']['total']:.3f}")
+        for b in builds:
+            for k, v in sorted(ir[b].items(), key=lambda kv: -kv[1]):
+                if k != "total" and v > 0.005 * ir[b]["total"]:
+                    print(f"  {b}: {k[:70]:70s} {v:.4g}")
+        return 0
     ratios: dict = {s[0]: [] for s in SCENES}
+    times: dict = {(s[0], b): [] for s in SCENES for b in builds}
     stock: list = []
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(a.rounds):
@@ -80,6 +123,8 @@ def main() -> int:
                         lmp, decks = builds[b]
                         t[b], n[b] = loop_time(lmp, decks, scene, Path(tmp) / f"{b}{r}", a.np)
                 ratios[scene[0]].append(t["old"] / t["new"])
+                for b in builds:
+                    times[(scene[0], b)].append(t[b])
                 print(f"round {r + 1}: {scene[0]:38s} old {t['old']:7.2f} s  new {t['new']:7.2f} s"
                       f"  old/new {t['old'] / t['new']:.3f}", flush=True)
                 if scene is SCENES[1]:
@@ -89,6 +134,10 @@ def main() -> int:
           f"{a.np} rank(s):")
     for k, v in ratios.items():
         print(f"  {k:38s} {statistics.median(v):.3f}  [{min(v):.3f}, {max(v):.3f}]")
+    print("speed new/old from the fastest run of each build (best of the rounds: the least "
+          "disturbed):")
+    for k in ratios:
+        print(f"  {k:38s} {min(times[(k, 'old')]) / min(times[(k, 'new')]):.3f}")
     print(f"  {'water, ours/stock per particle-step':38s} {statistics.median(stock):.3f}  "
           f"[{min(stock):.3f}, {max(stock):.3f}]")
     return 0

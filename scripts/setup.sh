@@ -13,7 +13,7 @@ log() { printf '[setup] %s\n' "$*"; }
 
 # 1. Debian packages (only when one is missing)
 pkgs=(build-essential cmake ninja-build ccache pkg-config openmpi-bin libopenmpi-dev libeigen3-dev
-      dpkg-dev xz-utils python3 python3-venv python3-dev libgtest-dev)
+      dpkg-dev xz-utils python3 python3-venv python3-dev libgtest-dev valgrind)
 missing=()
 for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
