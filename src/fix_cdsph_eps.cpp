@@ -206,7 +206,12 @@ FixCDSPHEPS::FixCDSPHEPS(LAMMPS *lmp, int narg, char **arg) :
       const int nmin = (k == "polyline") ? 2 : 3;
       if (n < nmin)
         error->all(FLERR, "Fix cdsph/eps {}: expected at least {} points, got N = {}", k, nmin, n);
-      need(1 + 2 * n, (k + " (N x1 y1 ... xN yN)").c_str());
+      // in 64 bits: a huge N must not wrap around to a small count
+      if ((bigint) iarg + 2 + 2 * (bigint) n > (bigint) narg)
+        error->all(FLERR,
+                   "Fix cdsph/eps {}: N = {} points need {} coordinates, but only {} arguments "
+                   "follow",
+                   k, n, 2 * (bigint) n, narg - iarg - 2);
       c.kind = (k == "polyline") ? POLYLINE : POLYGON;
       nums(c, iarg + 2, 2 * n);
       iarg += 2 + 2 * n;

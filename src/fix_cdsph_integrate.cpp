@@ -36,7 +36,7 @@ using namespace CDSPH;
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0),
-    check_every(1), fluid(nullptr), vest_ready(0)
+    check_every(1), fluid(nullptr), vest_ready(0), drho_last_index(-1), dtf_last(0.0), shifted(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
@@ -96,6 +96,7 @@ void FixCDSPHIntegrate::init()
   s_index = atom->find_custom("S", flag, cols);
   ds_index = atom->find_custom("dS", flag, cols);
   if (s_index < 0 || ds_index < 0) s_index = ds_index = -1;
+  drho_last_index = find_custom_optional(atom, "drho_last", 0, 0, 0);
   if (domain->deform_vremap)
     error->all(FLERR, "Fix cdsph/integrate does not support fix deform with remap v");
 
@@ -124,16 +125,19 @@ void FixCDSPHIntegrate::init()
 void FixCDSPHIntegrate::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    int n = sizeof(double);    // bytes
-    double flag = 1.0;
+    // version 2: the marker, then dt/2 of the last step
+    double list[2] = {2.0, dtf_last};
+    int n = sizeof(list);    // bytes
     fwrite(&n, sizeof(int), 1, fp);
-    fwrite(&flag, sizeof(double), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
   }
 }
 
-void FixCDSPHIntegrate::restart(char *)
+void FixCDSPHIntegrate::restart(char *buf)
 {
   vest_ready = 1;
+  const double *list = (const double *) buf;
+  dtf_last = (list[0] == 2.0) ? list[1] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -167,9 +171,60 @@ void FixCDSPHIntegrate::setup_pre_force(int /*vflag*/)
     }
   }
   vest_ready = 1;
-  // ghosts were sent before this point (Verlet::setup does borders first): send vest again so
-  // that the setup force call sees the same vest on every rank
+
+  // a phase the styles do not know would be moved by nothing but this fix (issue 18)
+  std::string bad;
+  for (int i = 0; i < nlocal && bad.empty(); i++)
+    if ((mask[i] & groupbit) && !valid_phase(phase[i]))
+      bad = fmt::format("atom {} has i_phase {}: expected 0 (water), 1 (rock), 2 (DP) or 3 "
+                        "(boundary)",
+                        atom->tag[i], phase[i]);
+  stop_all(bad, "");
+
+  // Run boundaries: the force call of a step sees x, vest and the half-step rho and S (they are
+  // completed in final_integrate with the new rates). A new run's set-up force call would see
+  // the completed ones and give forces and rates that the uninterrupted run never computed; so,
+  // for the set-up call only, take rho and S back by the last half step and restore them in
+  // setup() (d_drho_last and d2_dS move with the atoms and go into restart files).
+  shifted = 0;
+  if (dtf_last > 0.0 && drho_last_index >= 0) {
+    double *rho = atom->rho;
+    const double *dl = atom->dvector[drho_last_index];
+    double **S = (s_index >= 0) ? atom->darray[s_index] : nullptr;
+    double **dS = (s_index >= 0) ? atom->darray[ds_index] : nullptr;
+    keep.resize((size_t) 7 * nlocal);
+    for (int i = 0; i < nlocal; i++) {
+      double *k = &keep[(size_t) 7 * i];
+      k[0] = rho[i];
+      if (!(mask[i] & groupbit) || (phase[i] != WATER && phase[i] != ROCK)) continue;
+      rho[i] -= dtf_last * dl[i];
+      if (phase[i] != ROCK || !S) continue;
+      for (int c = 0; c < 6; c++) {
+        k[1 + c] = S[i][c];
+        S[i][c] -= dtf_last * dS[i][c];
+      }
+    }
+    shifted = 1;
+  }
+  // ghosts were sent before this point (Verlet::setup does borders first): send vest (and rho)
+  // again so that the setup force call sees the same state on every rank
   comm->forward_comm();
+}
+
+void FixCDSPHIntegrate::setup(int /*vflag*/)
+{
+  if (!shifted) return;
+  double *rho = atom->rho;
+  double **S = (s_index >= 0) ? atom->darray[s_index] : nullptr;
+  const int *mask = atom->mask;
+  const int *phase = atom->ivector[phase_index];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *k = &keep[(size_t) 7 * i];
+    rho[i] = k[0];
+    if (S && (mask[i] & groupbit) && phase[i] == ROCK)
+      for (int c = 0; c < 6; c++) S[i][c] = k[1 + c];
+  }
+  shifted = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -231,6 +286,7 @@ void FixCDSPHIntegrate::final_integrate()
   const int *mask = atom->mask;
   const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
+  double *dlast = (drho_last_index >= 0) ? atom->dvector[drho_last_index] : nullptr;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -246,7 +302,9 @@ void FixCDSPHIntegrate::final_integrate()
       const double *ds = atom->darray[ds_index][i];
       for (int k = 0; k < 6; k++) s[k] += dtf * ds[k];
     }
+    if (dlast) dlast[i] = drho[i];
   }
+  dtf_last = dtf;
 
   if (check_every && update->ntimestep % check_every == 0) check_state();
 }
@@ -292,7 +350,16 @@ void FixCDSPHIntegrate::check_state()
                         who(), sqrt(vsq), vmax);
   }
 
-  // collectively: the lowest rank with an offender tells, every rank stops with its message
+  stop_all(msg, fmt::format("the run is diverging at step {}: ", update->ntimestep));
+}
+
+/* ----------------------------------------------------------------------
+   collectively: when any rank has a message, the lowest such rank tells and every rank stops
+   with it (error->all), so that it reaches the log also under mpirun with -screen none
+------------------------------------------------------------------------- */
+
+void FixCDSPHIntegrate::stop_all(std::string msg, const std::string &context)
+{
   const int me = comm->me, nprocs = comm->nprocs;
   int mine = msg.empty() ? nprocs : me, first = nprocs;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
@@ -301,6 +368,5 @@ void FixCDSPHIntegrate::check_state()
   MPI_Bcast(&len, 1, MPI_INT, first, world);
   msg.resize(len);
   MPI_Bcast(&msg[0], len, MPI_CHAR, first, world);
-  error->all(FLERR, "Fix cdsph/integrate: the run is diverging at step {}: {}", update->ntimestep,
-             msg);
+  error->all(FLERR, "Fix cdsph/integrate: {}{}", context, msg);
 }

@@ -13,6 +13,7 @@ FixStyle(cdsph/integrate,FixCDSPHIntegrate);
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -23,6 +24,7 @@ class FixCDSPHIntegrate : public Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
+  void setup(int) override;
   void pre_force(int) override {}
   void initial_integrate(int) override;
   void final_integrate() override;
@@ -40,8 +42,14 @@ class FixCDSPHIntegrate : public Fix {
   int check_every;
   class PairSPHFluidLJ *fluid;    // source of the XSPH correction, if any
   int vest_ready;    // 0 until the first setup (or a restart) has given vest its values
+  // run boundaries: the force call of a run's set-up sees the state of the last step's force call
+  int drho_last_index;         // d_drho_last: the density rate of the last step (-1: absent)
+  double dtf_last;             // dt/2 of the last step (0: no step yet)
+  int shifted;                 // 1 between setup_pre_force and setup: rho, S at the half step
+  std::vector<double> keep;    // the full-step rho and S of the shifted particles
 
   void check_state();
+  void stop_all(std::string msg, const std::string &context);
 };
 
 }    // namespace LAMMPS_NS

@@ -92,13 +92,14 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
+    // the keyword first: a trailing extra value is an unknown keyword, not a missing argument
     if (strcmp(kw, "target") && strcmp(kw, "gain") && strcmp(kw, "vmax") && strcmp(kw, "area") &&
         strcmp(kw, "tol") && strcmp(kw, "hold") && strcmp(kw, "ramp"))
       error->all(FLERR,
                  "Fix cdsph/load: unknown keyword '{}', expected normal, tangential, target, gain, "
                  "vmax, area, tol, hold or ramp",
                  kw);
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
     if (strcmp(kw, "ramp") == 0) {
       if (mode != 0) error->all(FLERR, "Fix cdsph/load ramp: only with 'velocity'");
       ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -151,6 +152,10 @@ int FixCDSPHLoad::setmask()
 void FixCDSPHLoad::init()
 {
   if (!atom->vest_flag) error->all(FLERR, "Fix cdsph/load requires atom_style sph");
+  if (domain->dimension == 2 && dir == 2)
+    error->all(FLERR, "Fix cdsph/load {}: normal z in a 2D run: expected x or y", id);
+  if (domain->dimension == 2 && mode == 0 && vel[2] != 0.0)
+    error->all(FLERR, "Fix cdsph/load {} velocity: vz = {} in a 2D run: expected 0", id, vel[2]);
 }
 
 void FixCDSPHLoad::setup(int vflag)

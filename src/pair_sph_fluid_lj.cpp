@@ -831,14 +831,15 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
   double alpha_one = 0.02, beta_one = 0.0, mu_one = 1.0e-3, chi_one = -1.0, r0_one = -1.0;
   int iarg = 5;
   while (iarg < narg) {
-    if (iarg + 2 > narg)
-      utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/fluid-lj ") + arg[iarg], error);
+    // the keyword first: a trailing extra value is an unknown keyword, not a missing argument
     if (strcmp(arg[iarg], "alpha") && strcmp(arg[iarg], "beta") && strcmp(arg[iarg], "mu") &&
         strcmp(arg[iarg], "chi") && strcmp(arg[iarg], "r0"))
       error->all(
           FLERR,
           "Pair coeff sph/fluid-lj: unknown keyword '{}', expected alpha, beta, mu, chi or r0",
           arg[iarg]);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/fluid-lj ") + arg[iarg], error);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "alpha") == 0)
       alpha_one = val;

@@ -586,12 +586,13 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
   double b1 = 1.0, b2 = 2.0, dp_one = -1.0;    // paper Tables 1-3: beta1 = 1, beta2 = 2
   int iarg = 6;
   while (iarg < narg) {
-    if (iarg + 2 > narg)
-      utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/rock-damage ") + arg[iarg], error);
+    // the keyword first: a trailing extra value is an unknown keyword, not a missing argument
     if (strcmp(arg[iarg], "beta1") && strcmp(arg[iarg], "beta2") && strcmp(arg[iarg], "dp"))
       error->all(FLERR,
                  "Pair coeff sph/rock-damage: unknown keyword '{}', expected beta1, beta2 or dp",
                  arg[iarg]);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_coeff sph/rock-damage ") + arg[iarg], error);
     const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (val < 0.0 || (strcmp(arg[iarg], "dp") == 0 && val == 0.0))
       error->all(FLERR, "Pair coeff sph/rock-damage: {} must be {} 0, got {}", arg[iarg],

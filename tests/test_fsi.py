@@ -149,6 +149,12 @@ BAD = error_box(2) + f"include {STATE}\n"
     ("fix e all cdsph/eps dp disc 0 0 -1", "Fix cdsph/eps disc: radius must be > 0, got -1"),
     ("fix e all cdsph/eps dp polygon 2 0 0 1 1",
      "Fix cdsph/eps polygon: expected at least 3 points, got N = 2"),
+    # a count that overflowed int to a small number and let the parser run past argv (issue 18)
+    ("fix e all cdsph/eps dp polygon 1073741824 0 0 1 1 1 0",
+     "Fix cdsph/eps polygon: N = 1073741824 points need 2147483648 coordinates, but only 6 "
+     "arguments follow"),
+    ("fix e all cdsph/eps dp polyline 3 0 0 1 1",
+     "Fix cdsph/eps polyline: N = 3 points need 6 coordinates, but only 4 arguments follow"),
     ("fix e all cdsph/eps dp layers 30 0.1 0.2 0 0",
      "Fix cdsph/eps layers: thickness must be > 0 and <= the spacing 0.1 (m), got 0.2"),
     ("fix e all cdsph/eps dp segment 0 0 1 1 radius 0",

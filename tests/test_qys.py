@@ -248,6 +248,27 @@ def test_sweep_refuses_bad_names():
     p = subprocess.run([str(PY), "-m", "cdsph.qys", "sweep", "qys_roof_15"], text=True,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=mpi_env(), timeout=120)
     assert p.returncode != 0 and "not a QYS scenario name" in p.stdout
+    # names only: a folder would run a deck from elsewhere, '..' write outside --outdir (issue 18)
+    for bad in [str(QYS / "qys_right_0"), "../qys_right_0", "qys_right_0.in"]:
+        p = subprocess.run([str(PY), "-m", "cdsph.qys", "sweep", bad], text=True,
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=mpi_env(),
+                           timeout=120)
+        assert p.returncode != 0 and "not a QYS scenario name" in p.stdout, (bad, p.stdout)
+
+
+def test_sweep_reports_a_failed_scenario_and_exits(tmp_path):
+    """A scenario whose water outruns its sound speed (cave at 3e10 Pa), in a group of 2 ranks:
+    the divergence is found on one rank only, but fix cdsph/integrate stops collectively, so both
+    ranks of the group leave the run, the sweep says FAILED with the name, goes on and exits 1
+    (it hung before: error->one on one rank, the other waiting in a collective)."""
+    cmd = ["mpirun", "--oversubscribe", "-np", "2", str(PY), "-m", "cdsph.qys", "sweep",
+           "qys_left_0", "--groups", "1", "--outdir", str(tmp_path / "sw"), "--var", "dx=2",
+           "--var", "t_balance=0.05", "--var", "t_end=0.01", "--var", "p_cave=3e10"]
+    p = subprocess.run(cmd, env=mpi_env(), text=True, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=300, cwd=str(tmp_path))
+    assert p.returncode != 0, p.stdout[-3000:]
+    assert re.search(r"qys_left_0 FAILED", p.stdout), p.stdout[-3000:]
+    assert "0/1 finished" in p.stdout
 
 
 @pytest.mark.slow

@@ -134,6 +134,9 @@ BASE = error_box(1)
      "Pair coeff sph/rock-damage: Young's modulus E must be > 0 (Pa), got -1e9"),
     ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.25 0.01 gamma 1",
      "Pair coeff sph/rock-damage: unknown keyword 'gamma', expected beta1, beta2 or dp"),
+    # a trailing extra value is an unknown keyword, not a missing argument (issue 18)
+    ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.25 0.01 7",
+     "Pair coeff sph/rock-damage: unknown keyword '7', expected beta1, beta2 or dp"),
     ("pair_style sph/rock-damage\npair_coeff * * 2500 1e9 0.25",
      "Illegal pair_coeff sph/rock-damage (I J rho0 E nu h) command: missing argument"),
     ("fix state all property/atom i_phase ghost yes\npair_style sph/rock-damage\n"
@@ -268,6 +271,13 @@ def test_crack_counts_never_decrease(ucs_elastic):
      "Fix cdsph/load: expected direction x, y or z, got 'w'"),
     ("fix l all cdsph/load servo y + target 1e6 area 1",
      "Fix cdsph/load servo needs 'target', 'gain' and 'vmax' (all > 0)"),
+    ("mass * 1\nfix l all cdsph/load velocity 0 -1 0 normal z + area 1\nrun 0",
+     "Fix cdsph/load l: normal z in a 2D run: expected x or y"),
+    ("mass * 1\nfix l all cdsph/load velocity 0 0 -1 normal y + area 1\nrun 0",
+     "Fix cdsph/load l velocity: vz = -1 in a 2D run: expected 0"),
+    ("fix l all cdsph/load velocity 0 -1 0 normal y + area 1 3",
+     "Fix cdsph/load: unknown keyword '3', expected normal, tangential, target, gain, vmax, area, "
+     "tol, hold or ramp"),
     ("fix l all cdsph/load velocity 0 -1 0 normal y + area 1 tangential slippery",
      "Fix cdsph/load tangential: expected 'fixed' or 'free', got 'slippery'"),
     ("fix f all cdsph/fracture weibull 20 5", "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'"),

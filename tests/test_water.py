@@ -340,6 +340,8 @@ BASE = error_box(2)
      "Illegal pair_coeff sph/fluid-lj (I J rho0 c0 h) command: missing argument"),
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 alpha",
      "Illegal pair_coeff sph/fluid-lj alpha command: missing argument"),
+    ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 0.5",
+     "Pair coeff sph/fluid-lj: unknown keyword '0.5', expected alpha, beta, mu, chi or r0"),
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 gamma 7",
      "Pair coeff sph/fluid-lj: unknown keyword 'gamma', expected alpha, beta, mu, chi or r0"),
     ("pair_style sph/fluid-lj\npair_coeff * * 1000 20 0.01 alpha -1",
@@ -357,6 +359,11 @@ BASE = error_box(2)
     ("fix int all cdsph/integrate speed 3",
      "Fix cdsph/integrate: unknown keyword 'speed', expected vmax or check"),
     ("fix int all cdsph/integrate check", "Illegal fix cdsph/integrate check command: missing argument"),
+    # an unknown phase: the pair styles would skip it and the integrator alone move it (issue 18)
+    ("fix state all property/atom i_phase ghost yes\ncreate_atoms 1 single 0.5 0.5 0\nmass * 1\n"
+     "set type 1 i_phase 7\nset type 1 sph/rho 1000\nfix int all cdsph/integrate\nrun 0",
+     "Fix cdsph/integrate: atom 1 has i_phase 7: expected 0 (water), 1 (rock), 2 (DP) or 3 "
+     "(boundary)"),
     ("compute p all sph/probe 0 0 0 0.1 1000", "Illegal compute sph/probe (x y z h rho0 c0) command: missing argument"),
     ("compute p all sph/probe 0 0 0 -0.1 1000 20", "Compute sph/probe: h must be > 0 (m), got -0.1"),
     ("compute p all sph/probe 0 0 0 0.1 1000 20 kernel gauss",

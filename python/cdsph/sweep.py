@@ -81,11 +81,12 @@ def main(args: argparse.Namespace, prog: str = "cdsph") -> int:
             raise SystemExit(f"--var expects NAME=VALUE, got {kv!r}")
         k, v = kv.split("=", 1)
         lv[k] = v
-    try:
-        for n in names:
-            qys.parse(n)
-    except ValueError as e:
-        raise SystemExit(str(e)) from None
+    # scenario names only: a path or a '..' would run a deck from elsewhere or write outside
+    # --outdir
+    bad = [n for n in names if n not in qys.SCENARIOS]
+    if bad:
+        raise SystemExit(f"QYS sweep: {bad[0]!r} is not a QYS scenario name: expected "
+                         "qys_<roof|bottom|left|right>_<0|30|45|60|90>, without a folder or suffix")
     from mpi4py import MPI
 
     from .report import qys_report
