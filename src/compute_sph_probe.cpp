@@ -15,8 +15,10 @@
 
 #include "atom.h"
 #include "cdsph_util.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "group.h"
 #include "update.h"
 
 #include <cmath>
@@ -65,6 +67,28 @@ ComputeSPHProbe::~ComputeSPHProbe()
   delete[] vector;
 }
 
+/* ----------------------------------------------------------------------
+   a probe that can see no particle reads 0: say so once, at the start of a run
+------------------------------------------------------------------------- */
+
+void ComputeSPHProbe::init()
+{
+  const bigint n = group->count(igroup);    // collective: every rank
+  if (comm->me != 0) return;
+  const int dim = domain->dimension;
+  bool outside = false;
+  for (int k = 0; k < dim; k++)
+    if (xp[k] < domain->boxlo[k] || xp[k] > domain->boxhi[k]) outside = true;
+  if (outside)
+    error->warning(FLERR,
+                   "Compute sph/probe {}: the point ({}, {}, {}) is outside the box: it will read "
+                   "0 Pa",
+                   id, xp[0], xp[1], xp[2]);
+  if (n == 0)
+    error->warning(FLERR, "Compute sph/probe {}: group {} is empty: it will read 0 Pa", id,
+                   group->names[igroup]);
+}
+
 void ComputeSPHProbe::compute_vector()
 {
   invoked_vector = update->ntimestep;
@@ -87,7 +111,7 @@ void ComputeSPHProbe::compute_vector()
     if (dim == 2) dx[2] = 0.0;
     domain->minimum_image(dx[0], dx[1], dx[2]);
     const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-    if (rsq >= cutsq) continue;
+    if (rsq >= cutsq || !(rho[i] > 0.0)) continue;    // rho 0 (a hole, a ghost of nothing)
     const double m = rmass ? rmass[i] : mass[type[i]];
     const double wv = kernel_w(kernel, dim, sqrt(rsq), h) * m / rho[i];
     local[0] += wv * tait_pressure(rho[i], rho0, B);

@@ -19,7 +19,7 @@ class ComputeSPHProbe : public Compute {
  public:
   ComputeSPHProbe(class LAMMPS *, int, char **);
   ~ComputeSPHProbe() override;
-  void init() override {}
+  void init() override;
   double compute_scalar() override;
   void compute_vector() override;
 

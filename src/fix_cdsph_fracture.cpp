@@ -95,6 +95,13 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
       seed = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (wm <= 0.0)
         error->all(FLERR, "Fix cdsph/fracture weibull: shape m must be > 0, got {}", arg[iarg + 1]);
+      // below 1 the factors span decades (m 0.001: 607 of 680 particles failed at step 0), not
+      // a rock's scatter (m of about 3 to 50)
+      if (wm < 1.0)
+        error->all(FLERR,
+                   "Fix cdsph/fracture weibull: shape m = {} < 1 spreads the strength factors "
+                   "over decades: expected m >= 1 (rock: about 3 to 50)",
+                   arg[iarg + 1]);
       if (seed <= 0)
         error->all(FLERR, "Fix cdsph/fracture weibull: seed must be a positive integer, got {}",
                    arg[iarg + 2]);

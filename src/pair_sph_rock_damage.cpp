@@ -657,6 +657,23 @@ void PairSPHRockDamage::init_style()
                "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   neighbor->add_request(this);
 
+  // rock of a type without sph/rock-damage coefficients would have no kernel bonds at all
+  {
+    int badtype = 0;
+    const int *phase = atom->ivector[phase_index];
+    for (int i = 0; i < atom->nlocal && !badtype; i++)
+      if ((phase[i] == ROCK || phase[i] == DP) &&
+          !(allocated && setflag[atom->type[i]][atom->type[i]]))
+        badtype = atom->type[i];
+    int any = 0;
+    MPI_Allreduce(&badtype, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR,
+                 "Pair style sph/rock-damage: rock particles (i_phase 1 or 2) of type {} have no "
+                 "pair_coeff {} {} of sph/rock-damage: give that type rho0, E, nu and h",
+                 any, any, any);
+  }
+
   // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use (cdsph_materials.h)
   double dtmax = 0.0, tc = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -716,6 +733,19 @@ double PairSPHRockDamage::init_one(int i, int j)
   wfac[i][j] = wfac[j][i] = sig / pow(h[i][j], dim);
   ffac[i][j] = ffac[j][i] = sig / pow(h[i][j], dim + 2);
   iwdp[i][j] = iwdp[j][i] = (wd > 0.0) ? 1.0 / wd : 0.0;
+  // W(dp) = 0 beyond the support: the artificial stress would be off without a word
+  if (wd <= 0.0 && art_eps > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair sph/rock-damage {} {}: dp = {} is beyond the kernel support 2h = {}: "
+                   "the artificial stress is off for this pair (give dp the particle spacing)",
+                   i, j, dp[i][j], SUPPORT * h[i][j]);
+  // a smoothing length of many spacings (seen: h 5 m on a 0.2 m sample) smears the stress over
+  // the sample and reaches beyond small boxes
+  if (dp[i][j] > 0.0 && h[i][j] > 3.0 * dp[i][j] && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair sph/rock-damage {} {}: h = {} is {:.3g} particle spacings (dp {}): "
+                   "expected about 1.2 (the decks' h/dx)",
+                   i, j, h[i][j], h[i][j] / dp[i][j], dp[i][j]);
   return cut[i][j];
 }
 

@@ -10,7 +10,7 @@ import pytest
 from cdsph import launch
 
 ROOT = Path(__file__).resolve().parents[1]
-LMP = ROOT / "build" / "lmp"
+LMP = Path(launch.lmp_binary())    # build/lmp, or $CDSPH_LMP (scripts/sanitize.sh)
 BENCH = ROOT / "lammps-inputs" / "benchmarks"
 
 

@@ -78,10 +78,16 @@ def test_hydrostatic_courant_boundary_and_stock(tmp_path):
 
 
 def test_hydrostatic_without_delta_fails(tmp_path):
-    """Without delta-SPH the column loses atoms once the damping stops (t = 1 s), at every Courant
-    number of the map, 0.1 included: density diffusion is what keeps ours at rest."""
+    """Without delta-SPH the column blows up once the damping stops (t = 1 s), at every Courant
+    number of the map, 0.1 included: density diffusion is what keeps ours at rest. It used to
+    lose atoms; since the free run no longer starts from the perturbed set-up state of the run
+    boundary (issue 18: fix cdsph/integrate's set-up sees the half-step state) it reaches 2 s,
+    with a kinetic energy of 7988 J against the map's bound of 49 J (measured 2026-12-15): it
+    still fails, by the map's energy criterion."""
     o = _hydro(tmp_path, "hydrostatic.in", 0.1, delta=0)
-    assert not o.stable and ("Lost atoms" in o.reason or "diverging" in o.reason), o.reason
+    assert not o.stable, o
+    assert ("Lost atoms" in o.reason or "diverging" in o.reason
+            or "kinetic energy" in o.reason), o.reason
 
 
 def test_tradeoff_records_cost_error_and_failure(tmp_path):

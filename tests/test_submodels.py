@@ -200,3 +200,61 @@ def test_timestep_rule_without_cdsph_styles(tmp_path):
     from conftest import assert_lammps_error, error_box
     assert_lammps_error(tmp_path, error_box(1) + "pair_style zero 1.0\npair_coeff * *\n"
                         "cdsph/timestep", "no CDSPH pair style")
+
+
+# ---------------------------------------------------------------- silent acceptance (issue 18)
+
+ONE_ROCK = """
+fix state all property/atom i_phase i_crack d_rho0 d_wfac d2_S 6 d2_dS 6 ghost yes
+create_atoms 1 single 0.5 0.5 0
+create_atoms 2 single 0.52 0.5 0
+mass * 1
+set group all sph/rho 1000
+"""
+
+
+@pytest.mark.parametrize("cmds,expected", [
+    # rock of a type the rock pair has no coefficients for: no kernel bonds, silently
+    ("set type 1*2 i_phase 1\npair_style hybrid/overlay sph/rock-damage sph/fluid-lj\n"
+     "pair_coeff 1 1 sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
+     "pair_coeff * * sph/fluid-lj 1000 20 0.012\nfix i all cdsph/integrate\nrun 0",
+     "Pair style sph/rock-damage: rock particles (i_phase 1 or 2) of type 2 have no pair_coeff "
+     "2 2 of sph/rock-damage"),
+    # water of a type the water pair has no coefficients for
+    ("set type 1*2 i_phase 0\npair_style hybrid/overlay sph/rock-damage sph/fluid-lj\n"
+     "pair_coeff * * sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
+     "pair_coeff 1 1 sph/fluid-lj 1000 20 0.012\nfix i all cdsph/integrate\nrun 0",
+     "Pair style sph/fluid-lj: water particles (i_phase 0) of type 2 have no pair_coeff of "
+     "sph/fluid-lj"),
+    # gravity out of the plane of a 2D run
+    ("set type 1*2 i_phase 0\npair_style sph/fluid-lj gravity 0 0 -9.81\n"
+     "pair_coeff * * 1000 20 0.012\nfix i all cdsph/integrate\nrun 0",
+     "gravity from pair_style (0 0 -9.81) has a z component (-9.81) in a 2D run"),
+    ("set type 1*2 i_phase 1\npair_style sph/rock-damage\n"
+     "pair_coeff * * 2500 1e9 0.25 0.012 dp 0.01\n"
+     "fix f all cdsph/fracture strength * 1e6 30 1e5 weibull 0.001 7",
+     "Fix cdsph/fracture weibull: shape m = 0.001 < 1 spreads the strength factors"),
+])
+def test_silent_acceptance_is_an_error(tmp_path, cmds, expected):
+    from conftest import assert_lammps_error, error_box
+    assert_lammps_error(tmp_path, error_box(2) + ONE_ROCK + cmds, expected)
+
+
+@pytest.mark.parametrize("cmds,expected", [
+    # dp beyond the support: the artificial stress would be off without a word
+    ("pair_coeff * * 2500 1e9 0.25 0.01 dp 0.05",
+     "dp = 0.05 is beyond the kernel support 2h = 0.02: the artificial stress is off"),
+    # a smoothing length of many spacings
+    ("pair_coeff * * 2500 1e9 0.25 0.5 dp 0.01", "h = 0.5 is 50 particle spacings (dp 0.01)"),
+    ("pair_coeff * * 2500 1e9 0.25 0.012 dp 0.01\n"
+     "compute p all sph/probe 3 3 0 0.01 1000 20",
+     "Compute sph/probe p: the point (3, 3, 0) is outside the box: it will read 0 Pa"),
+])
+def test_doubtful_input_is_warned(tmp_path, cmds, expected):
+    from conftest import error_box
+    deck = (error_box(2) + ONE_ROCK + "set type 1*2 i_phase 1\npair_style sph/rock-damage\n" +
+            cmds + "\nfix i all cdsph/integrate\ntimestep 1e-7\n"
+            "thermo_style custom step" + (" c_p[1]" if "sph/probe" in cmds else "") + "\nrun 0\n")
+    p = run_lmp(None, tmp_path, stdin=deck, check=False)
+    assert p.returncode == 0, p.stdout[-2000:]
+    assert "WARNING" in p.stdout and expected in p.stdout, p.stdout[-2000:]
