@@ -657,19 +657,19 @@ void PairSPHRockDamage::init_style()
                "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   neighbor->add_request(this);
 
-  // rock of a type without sph/rock-damage coefficients would have no kernel bonds at all
+  // intact rock of a type without sph/rock-damage coefficients would have no kernel bonds at all
+  // (DPs need none: they interact by contact)
   {
     int badtype = 0;
     const int *phase = atom->ivector[phase_index];
     for (int i = 0; i < atom->nlocal && !badtype; i++)
-      if ((phase[i] == ROCK || phase[i] == DP) &&
-          !(allocated && setflag[atom->type[i]][atom->type[i]]))
+      if (phase[i] == ROCK && !(allocated && setflag[atom->type[i]][atom->type[i]]))
         badtype = atom->type[i];
     int any = 0;
     MPI_Allreduce(&badtype, &any, 1, MPI_INT, MPI_MAX, world);
     if (any)
       error->all(FLERR,
-                 "Pair style sph/rock-damage: rock particles (i_phase 1 or 2) of type {} have no "
+                 "Pair style sph/rock-damage: intact rock particles (i_phase 1) of type {} have no "
                  "pair_coeff {} {} of sph/rock-damage: give that type rho0, E, nu and h",
                  any, any, any);
   }

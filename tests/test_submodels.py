@@ -218,8 +218,8 @@ set group all sph/rho 1000
     ("set type 1*2 i_phase 1\npair_style hybrid/overlay sph/rock-damage sph/fluid-lj\n"
      "pair_coeff 1 1 sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
      "pair_coeff * * sph/fluid-lj 1000 20 0.012\nfix i all cdsph/integrate\nrun 0",
-     "Pair style sph/rock-damage: rock particles (i_phase 1 or 2) of type 2 have no pair_coeff "
-     "2 2 of sph/rock-damage"),
+     "Pair style sph/rock-damage: intact rock particles (i_phase 1) of type 2 have no "
+     "pair_coeff 2 2 of sph/rock-damage"),
     # water of a type the water pair has no coefficients for
     ("set type 1*2 i_phase 0\npair_style hybrid/overlay sph/rock-damage sph/fluid-lj\n"
      "pair_coeff * * sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
