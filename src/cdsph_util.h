@@ -59,6 +59,20 @@ namespace CDSPH {
     return idx;
   }
 
+  // over all ranks, the largest type of the local particles of phase p for which has(type) is
+  // false, 0 when there is none (a style that would leave such particles without interactions)
+  template <class F>
+  inline int type_without(Atom *atom, MPI_Comm world, int phase_index, int p, F has)
+  {
+    int bad = 0;
+    const int *phase = atom->ivector[phase_index];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (phase[i] == p && !has(atom->type[i]) && atom->type[i] > bad) bad = atom->type[i];
+    int any = 0;
+    MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+    return any;
+  }
+
   // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values
   inline void write_pair_values(FILE *fp, int n, int **setflag,
                                 std::initializer_list<double **> arrays)

@@ -917,19 +917,14 @@ void PairSPHFluidLJ::init_style()
                "expected it in the x-y plane",
                gsource, gptr[2]);
   // water of a type without sph/fluid-lj coefficients would have no water interactions at all
-  {
-    int bad = 0, badtype = 0;
-    const int *phase = atom->ivector[phase_index];
-    for (int i = 0; i < atom->nlocal && !bad; i++)
-      if (phase[i] == WATER && !typeset[atom->type[i]]) bad = 1, badtype = atom->type[i];
-    int any = 0;
-    MPI_Allreduce(&badtype, &any, 1, MPI_INT, MPI_MAX, world);
-    if (any)
-      error->all(FLERR,
-                 "Pair style sph/fluid-lj: water particles (i_phase 0) of type {} have no "
-                 "pair_coeff of sph/fluid-lj: give that type rho0, c0 and h",
-                 any);
-  }
+  const int bad = type_without(atom, world, phase_index, WATER, [&](int t) {
+    return typeset[t];
+  });
+  if (bad)
+    error->all(FLERR,
+               "Pair style sph/fluid-lj: water particles (i_phase 0) of type {} have no pair_coeff "
+               "of sph/fluid-lj: give that type rho0, c0 and h",
+               bad);
   if (xsph_eps > 0.0 && modify->get_fix_by_style("^cdsph/integrate$").empty() && comm->me == 0)
     error->warning(FLERR,
                    "Pair style sph/fluid-lj xsph {} has no effect without fix cdsph/integrate",

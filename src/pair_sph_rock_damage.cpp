@@ -659,20 +659,14 @@ void PairSPHRockDamage::init_style()
 
   // intact rock of a type without sph/rock-damage coefficients would have no kernel bonds at all
   // (DPs need none: they interact by contact)
-  {
-    int badtype = 0;
-    const int *phase = atom->ivector[phase_index];
-    for (int i = 0; i < atom->nlocal && !badtype; i++)
-      if (phase[i] == ROCK && !(allocated && setflag[atom->type[i]][atom->type[i]]))
-        badtype = atom->type[i];
-    int any = 0;
-    MPI_Allreduce(&badtype, &any, 1, MPI_INT, MPI_MAX, world);
-    if (any)
-      error->all(FLERR,
-                 "Pair style sph/rock-damage: intact rock particles (i_phase 1) of type {} have no "
-                 "pair_coeff {} {} of sph/rock-damage: give that type rho0, E, nu and h",
-                 any, any, any);
-  }
+  const int bad = type_without(atom, world, phase_index, ROCK, [&](int t) {
+    return allocated && setflag[t][t];
+  });
+  if (bad)
+    error->all(FLERR,
+               "Pair style sph/rock-damage: intact rock particles (i_phase 1) of type {} have no "
+               "pair_coeff {} {} of sph/rock-damage: give that type rho0, E, nu and h",
+               bad, bad, bad);
 
   // Courant limit min(0.25 h, 0.3 dp) / c_p for the rock types in use (cdsph_materials.h)
   double dtmax = 0.0, tc = 0.0;
