@@ -4,8 +4,8 @@ through here, so the binary lookup, the command line, the environment, the retry
 MPI start and the reading of LAMMPS's ERROR lines are written once.
 
     from cdsph import launch
-    r = launch.run("dam_break.in", launch.BENCH, {"dx": 0.0073, "out": "/tmp/db"},
-                   log="/tmp/db.log").check()        # LammpsError, with the ERROR line, on failure
+    r = launch.run("dam_break.in", launch.BENCH, {"dx": 0.0073, "out": "out/db"},
+                   log="out/db.log").check()        # LammpsError, with the ERROR line, on failure
     print(r.wall, r.logtext[-200:])
 """
 
