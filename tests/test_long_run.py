@@ -82,15 +82,25 @@ run {steps}
 """
 
 
-@pytest.mark.xfail(strict=True, reason="measured 2026-12-15: no atom lost, but the block, which "
-                   "the shear mode sets rotating rigidly (kinetic energy 0.00123 J/m, strain ~0 "
-                   "from step 50000), grows a strain mode exponentially from step ~400000 "
-                   "(e-folding about 0.2 s): energy 1.35 x the start by 10^6 steps "
-                   "(docs/validation.md)")
-def test_rock_block_for_a_million_steps(tmp_path):
+ROCK_GROWS = pytest.mark.xfail(
+    strict=True, reason="measured 2026-12-15: no atom lost, but the block, which the shear mode "
+    "sets rotating rigidly (kinetic energy 0.00123 J/m, strain ~0 from step 50000), grows a strain "
+    "mode exponentially from step ~400000 (e-folding about 0.2 s): energy 1.35 x the start by "
+    "10^6 steps; without the artificial stress it does not (docs/validation.md)")
+
+
+@pytest.mark.parametrize("style", [pytest.param("", marks=ROCK_GROWS, id="default"),
+                                   pytest.param("artstress 0 4", id="no-artificial-stress")])
+def test_rock_block_for_a_million_steps(tmp_path, style):
+    """The default pair style (Monaghan's artificial stress on, corrected gradient) and the same
+    without the artificial stress: the rigid rotation is stable without it (measured: energy 0.493
+    of the start, constant from step 2e5 to 10^6, strain energy 1.2e-13 J/m), so the growth of
+    the default comes from the artificial stress; with 'gradient standard' it grows faster still
+    (2.55 x by step 4e5)."""
     K, G = physics.bulk_modulus(1.0e9, 0.25), physics.shear_modulus(1.0e9, 0.25)
     deck = BLOCK.format(state=ROOT / "lammps-inputs" / "cdsph_state.inc", K=K, G=G,
                         every=STEPS // 200, steps=STEPS)
+    deck = deck.replace("pair_style sph/rock-damage\n", f"pair_style sph/rock-damage {style}\n")
     run_lmp(None, tmp_path, stdin=deck, timeout=5400)
     log = io.read_log(tmp_path / "log.lammps")
     e = np.asarray(log.thermo("v_etot"))
