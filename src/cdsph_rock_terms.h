@@ -36,6 +36,17 @@ namespace CDSPH {
     m[1][2] = m[2][1] = s[5];
   }
 
+  // the 6 components (xx yy zz xy xz yz) of a symmetric 3x3 matrix: the inverse of full3
+  inline void sym6(const double m[3][3], double *s)
+  {
+    s[0] = m[0][0];
+    s[1] = m[1][1];
+    s[2] = m[2][2];
+    s[3] = m[0][1];
+    s[4] = m[0][2];
+    s[5] = m[1][2];
+  }
+
   // inverse of a 3x3 matrix; false (b untouched) when det(a) < dmin (the matrix of a particle
   // with too few neighbours: no correction there)
   inline bool invert3(const double a[3][3], double b[3][3], double dmin)
@@ -104,12 +115,7 @@ namespace CDSPH {
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) out[a][b] += rk * evec[a][k] * evec[b][k];
     }
-    r[0] = out[0][0];
-    r[1] = out[1][1];
-    r[2] = out[2][2];
-    r[3] = out[0][1];
-    r[4] = out[0][2];
-    r[5] = out[1][2];
+    sym6(out, r);
   }
 
   // f^n with f = W(r)/W(dp) = w * iwdp; the excess form keeps only the part above its value at
@@ -161,12 +167,7 @@ namespace CDSPH {
         for (int c = 0; c < 3; c++) rot += s[a][c] * om[b][c] + om[a][c] * s[c][b];
         r[a][b] = g2 * (eps[a][b] - (a == b ? tr : 0.0)) + rot;
       }
-    ds[0] = r[0][0];
-    ds[1] = r[1][1];
-    ds[2] = r[2][2];
-    ds[3] = r[0][1];
-    ds[4] = r[0][2];
-    ds[5] = r[1][2];
+    sym6(r, ds);
   }
 
   // the kernel-gradient correction: L = L_raw A^-1 when A (6: xx yy zz xy xz yz) is invertible

@@ -89,14 +89,21 @@ ROCK_GROWS = pytest.mark.xfail(
     "10^6 steps; without the artificial stress it does not (docs/validation.md)")
 
 
+ROCK_GROWS_FASTER = pytest.mark.xfail(
+    strict=True, reason="measured 2026-12-15: with the standard (uncorrected) gradient the rigid "
+    "rotation grows a strain mode sooner: energy 1.78 x the start by step 4e5, 2.55 x by 10^6")
+
+
 @pytest.mark.parametrize("style", [pytest.param("", marks=ROCK_GROWS, id="default"),
-                                   pytest.param("artstress 0 4", id="no-artificial-stress")])
+                                   pytest.param("artstress 0 4", id="no-artificial-stress"),
+                                   pytest.param("gradient standard", marks=ROCK_GROWS_FASTER,
+                                                id="standard-gradient")])
 def test_rock_block_for_a_million_steps(tmp_path, style):
     """The default pair style (Monaghan's artificial stress on, corrected gradient) and the same
     without the artificial stress: the rigid rotation is stable without it (measured: energy 0.493
     of the start, constant from step 2e5 to 10^6, strain energy 1.2e-13 J/m), so the growth of
-    the default comes from the artificial stress; with 'gradient standard' it grows faster still
-    (2.55 x by step 4e5)."""
+    the default comes from the artificial stress; with 'gradient standard' it grows sooner (1.78 x
+    by step 4e5, 2.55 x by 10^6)."""
     K, G = physics.bulk_modulus(1.0e9, 0.25), physics.shear_modulus(1.0e9, 0.25)
     deck = BLOCK.format(state=ROOT / "lammps-inputs" / "cdsph_state.inc", K=K, G=G,
                         every=STEPS // 200, steps=STEPS)
