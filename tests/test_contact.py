@@ -56,7 +56,7 @@ def test_stick_case_holds(tmp_path):
 @pytest.mark.parametrize("zeta,ck,tol", [(0.0, 0.05, 0.001), (0.2, 0.025, 0.01)])
 def test_particle_rebound_is_spring_dashpot(tmp_path, zeta, ck, tol):
     """One DP dropped 5 cm onto one floor particle: its restitution coefficient is that of a
-    linear spring-dashpot that cannot pull (RK4 reference in cdsph.contact; 0.5717 at zeta 0.2,
+    linear spring-dashpot that cannot pull (solve_ivp reference in cdsph.contact; 0.5717 at zeta 0.2,
     against exp(-pi zeta/sqrt(1-zeta^2)) = 0.527 for a dashpot that could). Undamped, energy
     is conserved: measured e = 1.0001 at ck = 0.05 (the step error falls as dt^2: 0.9987 at the
     deck's default step). Damped: -0.4% at ck = 0.025; the dashpot's force jump at first touch

@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import io
+
 G = 9.81
 
 
@@ -41,10 +43,10 @@ def slide(tab, angle_deg: float, mu: float, g: float = G, t_min: float = 0.05) -
     t, s, v = (np.asarray(tab[k]) for k in ("time", "s_block", "v_block"))
     a = coulomb_acceleration(angle_deg, mu, g)
     if a <= 0.0:
-        raise ValueError(f"tan({angle_deg}) <= mu = {mu}: the block sticks; use stick()")
+        raise io.CdsphInputError(f"tan({angle_deg}) <= mu = {mu}: the block sticks; use stick()")
     m = t >= t_min
     if m.sum() < 3:
-        raise ValueError(f"fewer than 3 points after t = {t_min} s: run longer")
+        raise io.CdsphInputError(f"fewer than 3 points after t = {t_min} s: run longer")
     rel = (v[m] - a * t[m]) / (a * t[m])
     return Slide(acceleration=float(np.polyfit(t[m], v[m], 1)[0]), analytic=a,
                  max_rel_error=float(np.abs(rel).max()),
@@ -64,7 +66,7 @@ def stick(tab, t_settle: float = 0.1) -> Stick:
     t, s, v = (np.asarray(tab[k]) for k in ("time", "s_block", "v_block"))
     m = t >= t_settle
     if not m.any():
-        raise ValueError(f"no point after t = {t_settle} s: run longer")
+        raise io.CdsphInputError(f"no point after t = {t_settle} s: run longer")
     return Stick(travel=float(abs(s[-1])), late_travel=float(abs(s[-1] - s[m][0])),
                  late_speed=float(np.abs(v[m]).max()), t_settle=t_settle)
 
@@ -73,27 +75,27 @@ def restitution_linear_dashpot(zeta: float) -> float:
     """Restitution coefficient of a linear spring-dashpot contact, F = max(0, k u - c u'),
     c = 2 zeta sqrt(m k): the contact ends when the force vanishes, before the spring is back at
     its rest length, so e exceeds exp(-pi zeta / sqrt(1 - zeta^2)) (Schwager & Poeschel 2007).
-    Integrated in the dimensionless time tau = t sqrt(k/m) with RK4 at 1e-4 steps (converged to
-    1e-9)."""
+    Integrated in the dimensionless time tau = t sqrt(k/m) by scipy.integrate.solve_ivp (DOP853,
+    rtol = atol = 1e-12) up to the event F = 0: 0.571740027585 at zeta 0.2, the closed-form
+    solution's value to 12 digits (the RK4 at 1e-4 steps this replaces gave 0.571740027426)."""
+    from scipy.integrate import solve_ivp
+
     if zeta == 0.0:
         return 1.0
 
-    def rhs(y):
+    def rhs(_, y):        # during the contact, F > 0: the linear oscillator
         u, w = y          # penetration and its rate, in units of the impact speed
-        f = u + 2.0 * zeta * w
-        return np.array([w, -f if f > 0.0 else 0.0])
+        return [w, -(u + 2.0 * zeta * w)]
 
-    y = np.array([0.0, 1.0])
-    h = 1.0e-4
-    for _ in range(int(20.0 / h)):
-        k1 = rhs(y)
-        k2 = rhs(y + 0.5 * h * k1)
-        k3 = rhs(y + 0.5 * h * k2)
-        k4 = rhs(y + h * k3)
-        y = y + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        if y[1] < 0.0 and y[0] + 2.0 * zeta * y[1] <= 0.0:
-            return float(-y[1])
-    raise RuntimeError("contact did not end")
+    def released(_, y):   # F = 0 on its way down: the contact ends
+        return y[0] + 2.0 * zeta * y[1]
+
+    released.terminal, released.direction = True, -1
+    sol = solve_ivp(rhs, (0.0, 20.0), [0.0, 1.0], method="DOP853", events=released,
+                    rtol=1e-12, atol=1e-12)
+    if not len(sol.t_events[0]):
+        raise RuntimeError("contact did not end")
+    return float(-sol.y_events[0][0][1])
 
 
 @dataclass
@@ -111,11 +113,11 @@ def rebound(tab) -> Rebound:
     t, y, v, ke, pe = (np.asarray(tab[k]) for k in ("time", "y_cm", "v_cm", "ke", "pe"))
     up = np.nonzero(v > 0.0)[0]
     if len(up) == 0:
-        raise ValueError("the body never bounced: run longer")
+        raise io.CdsphInputError("the body never bounced: run longer")
     k = int(up[0])
     fall = np.nonzero(v[k:] < 0.0)[0]
     if len(fall) == 0:
-        raise ValueError("the body has not reached its apex after the bounce: run longer")
+        raise io.CdsphInputError("the body has not reached its apex after the bounce: run longer")
     apex = float(y[k: k + int(fall[0]) + 1].max())
     E = ke + pe
     return Rebound(restitution=math.sqrt(max(apex, 0.0) / y[0]), drop=float(y[0]), apex=apex,

@@ -70,23 +70,50 @@ def parse(name: str) -> tuple[str, int]:
         stem = stem[:-len(suf)] if stem.endswith(suf) else stem
     parts = stem.split("_")
     if len(parts) < 2 or parts[-2] not in SIDES or not parts[-1].isdigit() or int(parts[-1]) not in DIPS:
-        raise ValueError(f"not a QYS scenario name: {name!r} (expected qys_<side>_<dip>)")
+        raise io.CdsphInputError(f"not a QYS scenario name: {name!r} (expected qys_<side>_<dip>)")
     return parts[-2], int(parts[-1])
 
 
+_IDENTITY = re.compile(r"side (\w+), dip ([-+0-9.eE]+) deg")
+COLUMNS = ("time", "sigma_v", "sigma_h", "disp", "cracks_tensile", "cracks_shear", "cave_p",
+           "cave_v")
+
+
+def identify(dat: str | Path, tab: io.Table | None = None) -> tuple[str, int | float]:
+    """(side, dip) of a QYS run: from the header line qys_scene.inc writes ("# <out>: side
+    bottom, dip 60 deg, ..."), else from a file name qys_<side>_<dip>.dat. ``tab``: the run's
+    table, if read already."""
+    tab = io.read_dat(dat) if tab is None else tab
+    for line in tab.header:
+        m = _IDENTITY.search(line)
+        if m and m.group(1) in SIDES:
+            dip = float(m.group(2))
+            return m.group(1), int(dip) if dip.is_integer() else dip
+    try:
+        return parse(dat)
+    except io.CdsphInputError:
+        raise io.CdsphInputError(
+            f"{dat}: expected a QYS run (a header line 'side <roof|bottom|left|right>, dip <deg> "
+            f"deg' as qys_scene.inc writes, or a file name qys_<side>_<dip>.dat), found neither"
+        ) from None
+
+
 def smooth(t: np.ndarray, y: np.ndarray, window: float) -> np.ndarray:
-    """Centred moving average over ``window`` seconds (edges use the points available)."""
+    """Centred moving average over ``window`` seconds (edges use the points available):
+    scipy.ndimage.uniform_filter1d of the values over that of ones, zero outside (the window of n
+    samples at i spans i - n//2 .. i + (n-1)//2, as np.convolve's 'same' did before; the running
+    sum differs from the direct one by round-off, 2.5e-15 of the largest value)."""
+    from scipy.ndimage import uniform_filter1d
+
     y = np.asarray(y, dtype=float)
     if len(t) < 3 or window <= 0:
         return y.copy()
     dt = float(np.median(np.diff(t)))
-    n = min(max(1, int(round(window / dt))), len(y))   # np.convolve 'same' needs n <= len
+    n = min(max(1, int(round(window / dt))), len(y))
     if n <= 1:
         return y.copy()
-    k = np.ones(n)
-    num = np.convolve(y, k, mode="same")
-    den = np.convolve(np.ones_like(y), k, mode="same")
-    return num / den
+    num = uniform_filter1d(y, n, mode="constant", cval=0.0)
+    return num / uniform_filter1d(np.ones_like(y), n, mode="constant", cval=0.0)
 
 
 @dataclass
@@ -121,7 +148,7 @@ def detect(t, stress, cave_p, cave_v, window: float = 0.02, rise: float = 0.1, d
     ``d_slide``."""
     t = np.asarray(t, dtype=float)
     if len(t) < 5:
-        raise ValueError("need at least 5 samples to detect stages")
+        raise io.CdsphInputError(f"need at least 5 samples to detect stages, found {len(t)}")
     s = smooth(t, stress, stress_window)
     p = smooth(t, cave_p, window)
     v = smooth(t, cave_v, window)
@@ -168,7 +195,7 @@ def detect(t, stress, cave_p, cave_v, window: float = 0.02, rise: float = 0.1, d
 class Result:
     name: str
     side: str
-    dip: int
+    dip: int | float
     stages: Stages
     disp_max: float
     cracks_tensile: int
@@ -193,7 +220,8 @@ def probe(tab: io.Table) -> tuple[float, float, float]:
         m = re.search(r"probe ([-+0-9.eE]+) ([-+0-9.eE]+) r ([-+0-9.eE]+)", line)
         if m:
             return float(m.group(1)), float(m.group(2)), float(m.group(3))
-    raise KeyError("no 'probe x y r R' in the header of the table")
+    raise io.MissingError(f"{tab.path or 'table'}: expected 'probe x y r R' in the header, "
+                          "found none")
 
 
 def monitor_stress(tab: io.Table, side: str) -> np.ndarray:
@@ -203,9 +231,11 @@ def monitor_stress(tab: io.Table, side: str) -> np.ndarray:
 
 
 def analyse(dat: str | Path, **kw) -> Result:
-    """Stages and summary numbers of one ``qys_<side>_<dip>.dat``."""
-    side, dip = parse(dat)
+    """Stages and summary numbers of one QYS run's ``.dat`` (identified by its header:
+    ``identify``)."""
     tab = io.read_dat(dat)
+    side, dip = identify(dat, tab)
+    tab.require(COLUMNS, "a QYS run's table")
     st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
                 disp=tab["disp"], **kw)
     return Result(Path(dat).stem, side, dip, st, float(np.max(tab["disp"])),

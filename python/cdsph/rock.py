@@ -41,8 +41,8 @@ def stress_strain(tab: io.Table, window=MODULUS_WINDOW) -> StressStrain:
     w = np.zeros(len(s), bool)
     w[: k + 1] = (s[: k + 1] >= lo * peak) & (s[: k + 1] <= hi * peak)
     if w.sum() < 3:
-        raise ValueError(f"only {int(w.sum())} points between {lo} and {hi} of the peak: "
-                         "write the table more often or load longer")
+        raise io.CdsphInputError(f"only {int(w.sum())} points between {lo} and {hi} of the peak: "
+                                 "write the table more often or load longer")
     slope = float(np.polyfit(e[w], s[w], 1)[0])
     nt, ns = tab["cracks_tensile"], tab["cracks_shear"]
     return StressStrain(ucs=peak, strain_at_peak=float(e[k]), modulus=slope, window=tuple(window),
@@ -107,7 +107,7 @@ def oscillation(time, y, y0: float | None = None) -> Oscillation:
     if y0 is None:
         cross = [float(t[0])] + cross
     if len(cross) < 2:
-        raise ValueError(f"{len(cross)} zero crossings: run longer than one period")
+        raise io.CdsphInputError(f"{len(cross)} zero crossings: run longer than one period")
     halves = len(cross) - 1
     period = 2 * (cross[-1] - cross[0]) / halves
     swings = [np.abs(d[(t >= a) & (t <= b)]).max() for a, b in zip(cross[:-1], cross[1:])]
