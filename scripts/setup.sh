@@ -44,10 +44,10 @@ grep -q "sph/fluid-lj" build/lmp-styles.txt || { echo "[setup] build/lmp lacks t
 py=python3
 [ -x .venv/bin/python ] || { log "creating .venv"; $py -m venv .venv; }
 vpy="$top/.venv/bin/python"
-if ! "$vpy" -c "import numpy, scipy, matplotlib, MDAnalysis, pytest" 2>/dev/null; then
-  log "installing numpy, scipy, matplotlib, MDAnalysis, pytest"
+if ! "$vpy" -c "import numpy, scipy, matplotlib, MDAnalysis, tqdm, pytest" 2>/dev/null; then
+  log "installing numpy, scipy, matplotlib, MDAnalysis, tqdm, pytest"
   "$vpy" -m pip install -q --upgrade pip
-  "$vpy" -m pip install -q numpy scipy matplotlib MDAnalysis pytest
+  "$vpy" -m pip install -q numpy scipy matplotlib MDAnalysis tqdm pytest
 fi
 if ! "$vpy" -c "import mpi4py" 2>/dev/null; then
   log "building mpi4py against Open MPI"

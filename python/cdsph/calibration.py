@@ -40,7 +40,7 @@ class Calibration:
 def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float = 6.0e9,
               c0: float = 50.0e6, sigt0: float = 23.0e6, phi: float = 45.0, tol: float = 0.01,
               max_iter: int = 8, extra: dict | None = None, np_: int = 1, log=print,
-              metric: str = "max") -> Calibration:
+              metric: str = "max", progress: bool = False) -> Calibration:
     """Find Young's modulus E and a strength factor s (c = s c0, sigma_t = s sigt0, phi kept) with
     which ``deck`` gives the target apparent modulus and UCS.
 
@@ -53,7 +53,21 @@ def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float
     ``metric`` "max": the modulus over 20-60% of the largest stress and that stress, the table
     written every 1e-6 s (the brittle decks' calibration); "first-peak": issue 15's fixed
     measures (cdsph.rock.progressive: the first peak, the modulus over 20-50% of it) as the deck's
-    default output samples them."""
+    default output samples them. ``progress``: a tqdm bar over the runs (at most ``max_iter``)
+    with the time left if all were needed; ``log`` then writes through it."""
+    from tqdm import tqdm
+
+    with tqdm(total=max_iter, desc=f"calibrate {Path(deck).name}", unit="run",
+              disable=not progress, dynamic_ncols=True,
+              bar_format="{desc}: {n}/{total} {unit}s |{bar}| {elapsed} elapsed, at most "
+                         "{remaining} left") as bar:
+        return _calibrate(deck, target_modulus, target_ucs, workdir, E0, c0, sigt0, phi, tol,
+                          max_iter, extra, np_, bar.write if progress else log, metric, bar)
+
+
+def _calibrate(deck, target_modulus, target_ucs, workdir, E0, c0, sigt0, phi, tol, max_iter,
+               extra, np_, log, metric, bar) -> Calibration:
+    """The iterations of ``calibrate``; ``bar``: its progress bar, one step per run."""
     extra = dict(extra or {})
     if metric not in ("max", "first-peak"):
         raise ValueError(f"metric {metric!r}: expected 'max' or 'first-peak'")
@@ -72,6 +86,7 @@ def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float
         t_end = (1.6 if metric == "max" else 3.0) * target_ucs / target_modulus * H / v_load
         vars = {**extra, "E": E, "c": s * c0, "sigt": s * sigt0, "phi": phi, "t_end": t_end}
         tab = launch.run_deck(deck, Path(workdir) / f"iter{it}", vars, np_)
+        bar.update()
         if metric == "max":
             r = rock.stress_strain(tab)
         else:

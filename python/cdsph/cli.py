@@ -1,27 +1,71 @@
-"""Command-line entry point: ``cdsph <command> ...`` (``python -m cdsph.qys`` runs it too)."""
+"""Command-line entry point: ``cdsph <command> ...`` (``python -m cdsph.qys`` runs it too).
+
+Input that is not what a command expects (a missing, empty or other file, a LAMMPS run that
+failed) ends the command with one line, ``<prog> <command>: <what was expected, what was
+found>``, and exit status 2; warnings (a file read up to its last complete row) are one line too.
+"""
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
 
-from . import io, metrics, sweep
+from . import __version__, io, launch, metrics, sweep
+
+# the columns each command reads, for the message when a table lacks them
+COLUMNS = {
+    "dam-break": ("a dam-break table", ("time", "front")),
+    "hydrostatic": ("a hydrostatic table", ("p_bottom", "p_mid")),
+    "ucs": ("a UCS table", ("strain", "stress", "cracks_tensile", "cracks_shear")),
+    "plate": ("an oscillating-plate table", ("time", "tip_y")),
+    "slide": ("a sliding-block table", ("time", "s_block", "v_block")),
+    "drop": ("a drop table", ("time", "y_cm", "v_cm", "ke", "pe")),
+    "hydrofrac": ("a UCS table", ("strain", "stress", "cracks_tensile", "cracks_shear")),
+    "flume": ("an impulse-wave table", ("time", "v_block", "tongue_height", "tongue_x")),
+}
+
+
+def _table(path, cmd: str) -> io.Table:
+    """The table of ``path`` with the columns command ``cmd`` reads (MissingError otherwise)."""
+    what, cols = COLUMNS[cmd]
+    return io.read_dat(path).require(cols, what)
+
+
+class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """--help with each option's default, where it has one (not None, off or an empty list)."""
+
+    def _get_help_string(self, action):
+        d = action.default
+        if action.required or d is None or d is False or (isinstance(d, list) and not d):
+            return action.help
+        return super()._get_help_string(action)
+
+
+class _Parser(argparse.ArgumentParser):
+    """The parser of cdsph and of each of its commands (the subparsers take the parent's class):
+    --help shows the defaults."""
+
+    def __init__(self, *args, **kw):
+        kw.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kw)
 
 
 def _dam_break(args) -> int:
     from . import plots
 
-    ours = io.read_dat(args.dat)
+    ours = _table(args.dat, "dam-break")
     a = args.a
     e = metrics.front_error(ours["time"], ours["front"], a)
     print(f"dam break {args.dat}: front vs Koshizuka & Oka (1996) over {e.npoints} points: "
           f"RMS {100 * e.rms:.2f}%; best time shift T0 = {e.shift:+.3f} gives {100 * e.rms_shifted:.2f}%")
     stock = None
     if args.stock:
-        stock = io.read_dat(args.stock)
+        stock = _table(args.stock, "dam-break")
         s = metrics.front_error(stock["time"], stock["front"], a)
         print(f"stock     {args.stock}: RMS {100 * s.rms:.2f}%; shifted {100 * s.rms_shifted:.2f}%")
     for dump in args.final_dump or []:
@@ -38,9 +82,9 @@ def _dam_break(args) -> int:
 def _hydrostatic(args) -> int:
     from . import plots
 
-    ours = io.read_dat(args.dat)
+    ours = _table(args.dat, "hydrostatic")
     tabs = [(ours, args.dat)]
-    stock = io.read_dat(args.stock) if args.stock else None
+    stock = _table(args.stock, "hydrostatic") if args.stock else None
     if stock is not None:
         tabs.append((stock, args.stock))
     for tab, name in tabs:
@@ -56,6 +100,10 @@ def _hydrostatic(args) -> int:
 
 def _log(args) -> int:
     lg = io.read_log(args.log)
+    if not lg.loop_times:
+        raise io.CdsphInputError(f"{args.log}: expected a finished run (a 'Loop time of ...' "
+                                 f"line), found {len(lg.runs)} finished thermo blocks and none "
+                                 "(a run in progress or stopped by an error?)")
     print(f"{args.log}: {sum(lg.steps)} steps, {lg.atoms[-1] if lg.atoms else 0} atoms, "
           f"loop time {sum(lg.loop_times):.3f} s, {lg.particle_steps_per_second():.4g} particle-steps/s")
     return 0
@@ -64,7 +112,7 @@ def _log(args) -> int:
 def _ucs(args) -> int:
     from . import rock
 
-    tabs = [io.read_dat(f) for f in args.dat]
+    tabs = [_table(f, "ucs") for f in args.dat]
     for f, tab in zip(args.dat, tabs):
         r = rock.stress_strain(tab)
         lo, hi = r.window
@@ -83,7 +131,7 @@ def _ucs(args) -> int:
 def _plate(args) -> int:
     from . import rock
 
-    tabs = [io.read_dat(f) for f in args.dat]
+    tabs = [_table(f, "plate") for f in args.dat]
     for f, tab in zip(args.dat, tabs):
         T = tab.header_value("period")
         o = rock.oscillation(tab["time"], tab["tip_y"])
@@ -101,11 +149,14 @@ def _plate(args) -> int:
 def _calibrate(args) -> int:
     from . import calibration
 
-    extra = dict(kv.split("=", 1) for kv in args.var or [])
+    if not Path(args.deck).is_file():
+        raise io.CdsphInputError(f"--deck {args.deck}: no such file (expected a UCS deck, e.g. "
+                                 "lammps-inputs/benchmarks/ucs_intact.in)")
+    extra = dict(args.var)
     cal = calibration.calibrate(args.deck, args.target_modulus, args.target_ucs, args.workdir,
                                 E0=args.E0, c0=args.c0, sigt0=args.sigt0, phi=args.phi,
                                 tol=args.tol, max_iter=args.max_iter, extra=extra, np_=args.np,
-                                metric=args.metric)
+                                metric=args.metric, progress=not args.no_progress)
     print(f"calibrated {args.deck} in {cal.iterations} runs ({'converged' if cal.converged else 'NOT converged'}): "
           f"E = {cal.E:.6g} Pa, c = {cal.c:.6g} Pa, sigma_t = {cal.sigt:.6g} Pa, phi = {cal.phi:g} deg "
           f"-> apparent modulus {cal.modulus:.5g} Pa ({100 * cal.modulus_error:+.2f}%), "
@@ -119,7 +170,7 @@ def _calibrate(args) -> int:
 def _slide(args) -> int:
     from . import contact
 
-    tabs = [io.read_dat(f) for f in args.dat]
+    tabs = [_table(f, "slide") for f in args.dat]
     for f, tab in zip(args.dat, tabs):
         a = contact.coulomb_acceleration(args.angle, args.mu)
         if a <= 0.0:
@@ -142,7 +193,7 @@ def _slide(args) -> int:
 def _drop(args) -> int:
     from . import contact
 
-    tab = io.read_dat(args.dat)
+    tab = _table(args.dat, "drop")
     r = contact.rebound(tab)
     print(f"drop {args.dat}: apex {1e3 * r.apex:.4g} mm of {1e3 * r.drop:.4g} mm, restitution "
           f"{r.restitution:.4f}; (ke + pe) never above its start by more than "
@@ -163,9 +214,9 @@ def _hydrofrac(args) -> int:
 
     tables, n_rock, frames = {}, {}, {}
     for path in args.dat:
-        stem = Path(path).stem.replace("hydrofrac_", "")
-        key = "intact" if stem == "intact" else int(stem)
-        tables[key] = io.read_dat(path)
+        tab = _table(path, "hydrofrac")
+        key = _hydrofrac_key(path, tab)
+        tables[key] = tab
         dump = Path(path).with_suffix(".dump")
         if dump.exists():
             frames[key] = io.read_dump(dump)[-1]
@@ -192,10 +243,21 @@ def _hydrofrac(args) -> int:
     return 0
 
 
+def _hydrofrac_key(path, tab: io.Table):
+    """'intact' or the dip (deg) of a hydrofrac run: from the label its deck writes first in the
+    header ('# hydrofrac_60: ...'), else from the file name hydrofrac_<dip>.dat."""
+    for text in tab.header[:1] + [Path(path).stem]:
+        m = re.search(r"hydrofrac_(intact|\d+)\b", text)
+        if m:
+            return "intact" if m.group(1) == "intact" else int(m.group(1))
+    raise io.CdsphInputError(f"{path}: expected a hydrofrac run (a header label hydrofrac_<dip> "
+                             "or hydrofrac_intact, or such a file name), found neither")
+
+
 def _flume(args) -> int:
     from . import fsi
 
-    tab = io.read_dat(args.dat)
+    tab = _table(args.dat, "flume")
     s_front = args.drop / np.sin(np.radians(args.angle))
     f = fsi.flume(tab, s_front, args.angle, args.mu)
     print(f"block on the plate: a = {f.accel:.4f} m/s2 (Coulomb {f.accel_coulomb:.4f}, "
@@ -209,8 +271,6 @@ def _flume(args) -> int:
 
         dump = Path(args.dat).with_suffix(".dump")
         frames = io.read_dump(dump) if dump.exists() else []
-        import re
-
         m = re.search(r"dt = ([0-9.eE+-]+) s", Path(args.dat).read_text())
         print("wrote", plots.flume(tab, frames, args.output, s_front, args.angle, args.mu,
                                    times=args.times, dt=float(m.group(1)) if m else None))
@@ -245,44 +305,47 @@ def _sweep(args) -> int:
     return sweep.main(args, prog=args.prog)
 
 
-def main(argv=None, prog: str = "cdsph") -> int:
-    """``cdsph <command> ...``; ``prog``: the name the command was started by (``python -m
-    cdsph.qys`` runs this too), for the usage and for the command the sweep's report records."""
-    p = argparse.ArgumentParser(prog=prog, description="CDSPH for LAMMPS post-processing")
-    sub = p.add_subparsers(dest="cmd", required=True)
+def build_parser(prog: str = "cdsph") -> argparse.ArgumentParser:
+    """The parser of ``cdsph`` and its commands (``prog``: see ``main``)."""
+    p = _Parser(prog=prog, description="CDSPH for LAMMPS post-processing: read the decks' "
+                "tables, logs and dumps, compare them with references, run sweeps and calibrations")
+    p.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = p.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
     d = sub.add_parser("dam-break", help="front against experiment, optional plot")
-    d.add_argument("dat")
-    d.add_argument("--stock", help="the stock run's .dat")
+    d.add_argument("dat", help="the run's .dat (dam_break.in: time front height)")
+    d.add_argument("--stock", help="the stock run's .dat (dam_break_stock.in), shown beside it")
     d.add_argument("--a", type=float, default=0.146, help="column width a (m)")
     d.add_argument("-o", "--output", help="PNG to write")
     d.add_argument("--final-dump", nargs="*", help="final dumps: count water outside the tank")
     d.set_defaults(func=_dam_break)
     h = sub.add_parser("hydrostatic", help="settled probe pressures against the exact values")
-    h.add_argument("dat")
-    h.add_argument("--stock")
-    h.add_argument("-o", "--output")
+    h.add_argument("dat", help="the run's .dat (hydrostatic.in: time p_bottom p_mid ...)")
+    h.add_argument("--stock", help="the stock run's .dat (hydrostatic_stock.in), shown beside it")
+    h.add_argument("-o", "--output", help="PNG of the probe pressures to write")
     h.set_defaults(func=_hydrostatic)
     lg = sub.add_parser("log", help="particle-steps per second of a LAMMPS log")
-    lg.add_argument("log")
+    lg.add_argument("log", help="a LAMMPS log (log.lammps) with at least one finished run")
     lg.set_defaults(func=_log)
     u = sub.add_parser("ucs", help="UCS, apparent modulus and crack counts of UCS tables")
-    u.add_argument("dat", nargs="+")
+    u.add_argument("dat", nargs="+", help="UCS tables (ucs_*.in, hydrofrac_*.in: time strain stress "
+                   "cracks_tensile cracks_shear ...)")
     u.add_argument("-o", "--output", help="PNG of the stress-strain and crack curves")
     u.set_defaults(func=_ucs)
     pl = sub.add_parser("plate", help="period of the oscillating plate against thin-plate theory")
-    pl.add_argument("dat", nargs="+")
-    pl.add_argument("-o", "--output")
+    pl.add_argument("dat", nargs="+", help="oscillating_plate.in tables (time tip_y ..., the "
+                    "theory's period in the header)")
+    pl.add_argument("-o", "--output", help="PNG of the tip displacement to write")
     pl.set_defaults(func=_plate)
     sl = sub.add_parser("slide", help="sliding block against Coulomb's law (or the stick case)")
-    sl.add_argument("dat", nargs="+")
-    sl.add_argument("--angle", type=float, default=60.0)
-    sl.add_argument("--mu", type=float, default=0.2)
-    sl.add_argument("-o", "--output")
+    sl.add_argument("dat", nargs="+", help="sliding_block*.in tables (time s_block v_block)")
+    sl.add_argument("--angle", type=float, default=60.0, help="slope angle of the runs (deg)")
+    sl.add_argument("--mu", type=float, default=0.2, help="friction coefficient of the runs")
+    sl.add_argument("-o", "--output", help="PNG of v against Coulomb's a t to write")
     sl.set_defaults(func=_slide)
     dr = sub.add_parser("drop", help="rebound and energy of drop_block.in")
-    dr.add_argument("dat")
+    dr.add_argument("dat", help="drop_block.in's table (time y_cm v_cm ke pe)")
     dr.add_argument("--zeta", type=float, help="damping of the run: compare with the spring-dashpot")
-    dr.add_argument("-o", "--output")
+    dr.add_argument("-o", "--output", help="PNG of height and energy to write")
     dr.set_defaults(func=_drop)
     hf = sub.add_parser("hydrofrac", help="UCS against bedding dip of the hydrofrac decks")
     hf.add_argument("dat", nargs="+", help="hydrofrac_intact.dat hydrofrac_<dip>.dat ...")
@@ -290,21 +353,24 @@ def main(argv=None, prog: str = "cdsph") -> int:
     hf.add_argument("--cracks", help="PNG of the final crack patterns (from the .dump beside each .dat)")
     hf.set_defaults(func=_hydrofrac)
     fl = sub.add_parser("flume", help="impulse wave: block against Coulomb, tongue, snapshots")
-    fl.add_argument("dat")
+    fl.add_argument("dat", help="impulse_wave.in's table (the .dump beside it for snapshots)")
     fl.add_argument("--drop", type=float, default=0.45, help="block height above the water (m)")
-    fl.add_argument("--angle", type=float, default=60.0)
-    fl.add_argument("--mu", type=float, default=0.2)
-    fl.add_argument("--times", type=float, nargs="*", default=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8])
-    fl.add_argument("-o", "--output")
+    fl.add_argument("--angle", type=float, default=60.0, help="slope angle of the run (deg)")
+    fl.add_argument("--mu", type=float, default=0.2, help="friction coefficient of the run")
+    fl.add_argument("--times", type=float, nargs="*", default=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8],
+                    help="times of the snapshots (s)")
+    fl.add_argument("-o", "--output", help="PNG of the block, the tongue and the snapshots")
     fl.set_defaults(func=_flume)
     ep = sub.add_parser("eps-plot", help="picture of what eps_contours.in selected (its dump)")
-    ep.add_argument("dump")
-    ep.add_argument("-o", "--output", required=True)
+    ep.add_argument("dump", help="eps_contours.in's dump")
+    ep.add_argument("-o", "--output", required=True, help="PNG to write")
     ep.set_defaults(func=_eps_plot)
     q = sub.add_parser("qys", help="QYS tunnel report: stages, turning points, risk, figures")
-    q.add_argument("dat", nargs="+", help="qys_<side>_<dip>.dat (the .dump beside it for pictures)")
-    q.add_argument("-o", "--outdir", default="qys_report")
-    q.add_argument("--no-plots", action="store_true")
+    q.add_argument("dat", nargs="+", help="QYS runs' .dat (side and dip from the header; the "
+                   ".dump beside each for pictures)")
+    q.add_argument("-o", "--outdir", default="qys_report", help="folder of report.md, "
+                   "results.json and the figures")
+    q.add_argument("--no-plots", action="store_true", help="the report without figures")
     q.add_argument("--command", help="command that made the runs (written into the report)")
     q.add_argument("--wall", type=float, help="its wall time (s)")
     q.set_defaults(func=_qys)
@@ -321,18 +387,47 @@ def main(argv=None, prog: str = "cdsph") -> int:
     c.add_argument("--sigt0", type=float, default=23.0e6, help="Table 1 tensile strength, scaled")
     c.add_argument("--phi", type=float, default=45.0, help="friction angle, kept (deg)")
     c.add_argument("--tol", type=float, default=0.01, help="relative tolerance on both targets")
-    c.add_argument("--max-iter", type=int, default=8)
+    c.add_argument("--max-iter", type=int, default=8, help="runs at most")
     c.add_argument("--np", type=int, default=1, help="MPI ranks per run")
-    c.add_argument("--var", action="append", help="extra -var NAME=VALUE for the deck (e.g. dx=0.001)")
+    c.add_argument("--var", action="append", type=launch.name_value, default=[],
+                   metavar="NAME=VALUE", help="extra -var NAME VALUE for the deck (e.g. dx=0.001)")
     c.add_argument("--metric", choices=["max", "first-peak"], default="max",
                    help="max: largest stress, modulus over 20-60%% of it, output every 1e-6 s "
                         "(the brittle decks); first-peak: issue 15's first peak and 20-50%% modulus "
                         "at the deck's own output interval")
-    c.add_argument("--workdir", default="calibration")
+    c.add_argument("--workdir", default="calibration", help="folder of the runs (iter<k>/)")
     c.add_argument("--json", help="write the result here")
+    c.add_argument("--no-progress", action="store_true", help="no progress bar")
     c.set_defaults(func=_calibrate)
+    return p
+
+
+def main(argv=None, prog: str = "cdsph") -> int:
+    """``cdsph <command> ...``; ``prog``: the name the command was started by (``python -m
+    cdsph.qys`` runs this too), for the usage and for the command the sweep's report records.
+    Bad input ends it with one line and exit status 2, a failed LAMMPS run with its ERROR line
+    and status 1 (see the module docstring)."""
+    p = build_parser(prog)
     args = p.parse_args(argv)
-    return args.func(args)
+    name = f"{prog} {args.cmd}"
+    with warnings.catch_warnings():
+        warnings.showwarning = lambda msg, *a, **k: print(f"{name}: warning: {msg}",
+                                                           file=sys.stderr)
+        try:
+            return args.func(args)
+        except (io.CdsphInputError, launch.LammpsError, OSError) as e:
+            p.exit(1 if isinstance(e, launch.LammpsError) else 2, f"{name}: {_one_line(e)}\n")
+
+
+def _one_line(e: Exception) -> str:
+    """What went wrong, in one line: a LAMMPS run's ERROR line and its log, an OS error's file."""
+    if isinstance(e, launch.LammpsError):
+        r = e.result
+        why = e.error or str(e).splitlines()[0]
+        return f"{why.removeprefix('LAMMPS failed: ')} (LAMMPS run, log: {r.log})"
+    if isinstance(e, OSError) and e.filename:
+        return f"{e.filename}: {e.strerror}"
+    return " ".join(str(e).split())
 
 
 if __name__ == "__main__":

@@ -220,20 +220,23 @@ def read_dump(path: str | Path) -> list[Frame]:
     lines, _ = _complete_lines(read_text(path, "a LAMMPS dump"))
     i = 0
     while i < len(lines):
-        if lines[i].startswith("ITEM: TIMESTEP"):
-            try:
-                frame, i = _dump_frame(lines, i, str(path))
-            except (IndexError, ValueError):
-                warnings.warn(f"{path}: read {len(frames)} complete frames, the next (line "
-                              f"{i + 1}) is cut off", IncompleteWarning, stacklevel=2)
-                break
-            frames.append(frame)
-        else:
+        if not lines[i].startswith("ITEM: TIMESTEP"):
             i += 1
+            continue
+        try:
+            frame, i = _dump_frame(lines, i, str(path))
+        except (IndexError, ValueError):
+            if not frames:
+                raise CdsphInputError(f"{path}: expected a LAMMPS dump with a complete frame, "
+                                      f"found its first frame cut off (line {i + 1})") from None
+            warnings.warn(f"{path}: read {len(frames)} complete frames, the next (line {i + 1}) "
+                          "is cut off", IncompleteWarning, stacklevel=2)
+            break
+        frames.append(frame)
     if not frames:
         first = _first_line("\n".join(lines))
-        raise CdsphInputError(f"{path}: expected a LAMMPS dump with a complete frame ('ITEM: "
-                              f"TIMESTEP' ...), found {first!r}")
+        raise CdsphInputError(f"{path}: expected a LAMMPS dump ('ITEM: TIMESTEP' ...), found "
+                              f"{first!r}")
     return frames
 
 

@@ -11,6 +11,7 @@ MPI start and the reading of LAMMPS's ERROR lines are written once.
 
 from __future__ import annotations
 
+import argparse
 import os
 import shutil
 import subprocess
@@ -50,6 +51,15 @@ def mpi_env(extra: dict | None = None) -> dict[str, str]:
     for key, val in {**ROOT_ENV, **(extra or {})}.items():
         env.setdefault(key, str(val))
     return env
+
+
+def name_value(text: str) -> tuple[str, str]:
+    """(NAME, VALUE) of a ``NAME=VALUE`` option (``--var`` of cdsph calibrate and cdsph sweep; an
+    argparse type: a bad one is a one-line usage error)."""
+    name, eq, value = text.partition("=")
+    if not eq or not name.strip() or not value.strip() or any(c.isspace() for c in name):
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE (e.g. dx=0.001), got {text!r}")
+    return name, value
 
 
 def lammps_args(vars_: dict | None = None, input_: str | Path | None = None,

@@ -372,8 +372,8 @@ def qys_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = Non
     (from ``dump``) near ``times``."""
     from . import qys
 
-    side, _ = qys.parse(dat)
     tab = io.read_dat(dat)
+    side, _ = qys.identify(dat, tab)
     st = qys.detect(tab["time"], qys.monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
                     disp=tab["disp"])
     frames = _qys_frames(tab, dump, times)
@@ -451,8 +451,8 @@ def qys_resolution(dats: dict, out: str | Path) -> Path:
 
     fig, axs = plt.subplots(1, 4, figsize=(13, 3.0))
     for dx, d in sorted(dats.items(), reverse=True):
-        side, _ = qys.parse(d)
         tab = io.read_dat(d)
+        side, _ = qys.identify(d, tab)
         t = tab["time"]
         lab = f"dx {dx} m"
         axs[0].plot(t, qys.monitor_stress(tab, side) / 1e6, lw=1, label=lab)

@@ -18,11 +18,13 @@ DECKS = launch.QYS
 
 
 def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None = None,
-        comm=None, log=print) -> list[str]:
+        comm=None, log=print, progress: bool = False) -> list[str]:
     """Run the scenarios ``names`` under the current MPI job: the world communicator is split into
     ``groups`` groups (rank r in group r % groups), each runs its share of the scenarios one after
     the other (round robin in the given order) with one LAMMPS instance on its ranks. Returns, on
-    world rank 0, the names that finished; a failed scenario is reported and the rest go on."""
+    world rank 0, the names that finished; a failed scenario is reported and the rest go on.
+    ``progress``: world rank 0 shows a tqdm bar of its group's share with the time left (the
+    shares are round robin, so the estimate is the sweep's), and logs through it."""
     from mpi4py import MPI
 
     world = comm or MPI.COMM_WORLD
@@ -38,6 +40,8 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
     mine = [n for i, n in enumerate(names) if i % groups == color]
     done = []
     t0 = time.time()
+    bar = _bar(mine, color, groups, progress and rank == 0)
+    log = bar.write if not bar.disable else log
     for k, name in enumerate(mine):
         ts = time.time()
         ok = True
@@ -55,6 +59,8 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
                 f"{'done' if ok else 'failed'} in {time.time() - ts:.0f} s "
                 f"({k + 1}/{len(mine)} of this group, {time.time() - t0:.0f} s elapsed)")
             sys.stdout.flush()
+        bar.update()
+    bar.close()
     alld = world.gather(done if sub.Get_rank() == 0 else [], root=0)
     sub.Free()
     if rank == 0:
@@ -62,25 +68,32 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
     return []
 
 
+def _bar(mine: list[str], color: int, groups: int, show: bool):
+    """The progress bar of group ``color``'s share (disabled unless ``show``)."""
+    from tqdm import tqdm
+
+    return tqdm(total=len(mine), desc=f"QYS sweep, group {color + 1} of {groups}",
+                unit="scenario", disable=not show, file=sys.stderr, dynamic_ncols=True,
+                bar_format="{desc}: {n}/{total} {unit}s |{bar}| {elapsed} elapsed, "
+                           "{remaining} left")
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
     """The options of ``cdsph sweep`` (and ``python -m cdsph.qys sweep``)."""
     p.add_argument("names", nargs="*", help="qys_<side>_<dip> ... (default: all 20)")
     p.add_argument("--groups", type=int, help="LAMMPS instances at once (default: one per rank)")
-    p.add_argument("--outdir", default="qys_runs")
-    p.add_argument("--var", action="append", default=[], help="NAME=VALUE for every deck")
-    p.add_argument("--no-report", action="store_true")
+    p.add_argument("--outdir", default="qys_runs", help="folder of the runs and the report")
+    p.add_argument("--var", action="append", default=[], type=launch.name_value,
+                   metavar="NAME=VALUE", help="-var NAME VALUE for every deck")
+    p.add_argument("--no-report", action="store_true", help="run only, no report")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def main(args: argparse.Namespace, prog: str = "cdsph") -> int:
     """``mpirun -np N <prog> sweep ...``: run the scenarios, then (on rank 0) the report of those
     that finished; exit status 1 when any failed."""
     names = args.names or list(qys.SCENARIOS)
-    lv = {}
-    for kv in args.var:
-        if "=" not in kv:
-            raise SystemExit(f"--var expects NAME=VALUE, got {kv!r}")
-        k, v = kv.split("=", 1)
-        lv[k] = v
+    lv = dict(args.var)
     # scenario names only: a path or a '..' would run a deck from elsewhere or write outside
     # --outdir
     bad = [n for n in names if n not in qys.SCENARIOS]
@@ -97,14 +110,14 @@ def main(args: argparse.Namespace, prog: str = "cdsph") -> int:
     if world.Get_rank() == 0:
         print(f"QYS sweep: {len(names)} scenario(s) in {groups} group(s) of "
               f"{world.Get_size()} rank(s), output in {args.outdir}", flush=True)
-    done = run(names, groups, args.outdir, lv)
+    done = run(names, groups, args.outdir, lv, progress=not args.no_progress)
     wall = time.time() - t0
     if world.Get_rank() == 0:
         print(f"QYS sweep: {len(done)}/{len(names)} finished in {wall:.0f} s", flush=True)
         if done and not args.no_report:
             cmd = "mpirun -np {} {} sweep {}{}".format(
                 world.Get_size(), prog, " ".join(args.names),
-                "".join(f" --var {kv}" for kv in args.var))
+                "".join(f" --var {k}={v}" for k, v in args.var))
             path = qys_report([Path(args.outdir) / f"{n}.dat" for n in done], args.outdir,
                               command=cmd, wall=wall)
             print("wrote", path, flush=True)
