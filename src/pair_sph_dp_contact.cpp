@@ -23,9 +23,11 @@
 #include "pair_sph_dp_contact.h"
 
 #include "atom.h"
+#include "cdsph_checks.h"
 #include "cdsph_contact.h"
 #include "cdsph_util.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
@@ -359,6 +361,29 @@ void PairSPHDPContact::init_style()
                      "0.2 sqrt(m_eff/k_n) = {:.6g} s",
                      update->dt, dtmax);
   }
+}
+
+/* ----------------------------------------------------------------------
+   at the first run: each contact distance d0 of a pair with stiffness against the mean spacing
+   (m/rho)^(1/dim) of the two types' particles (seen: d0 a tenth of the spacing lets a block sink
+   into its plate; d0 far above it blows the particles apart and ends in "Lost atoms")
+------------------------------------------------------------------------- */
+
+void PairSPHDPContact::setup()
+{
+  if (setup_checked || !allocated) return;
+  setup_checked = 1;
+  const int dim = domain->dimension;
+  const auto sp =
+      type_spacing(atom, dim, world, phase_index, (1u << ROCK) | (1u << DP) | (1u << BOUNDARY));
+  if (comm->me != 0) return;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || kn[i][j] <= 0.0 || sp[i].s <= 0.0 || sp[j].s <= 0.0) continue;
+      const std::string bad = spacing_mismatch("d0", d0[i][j], mean_spacing(sp[i], sp[j]), dim, 0.5,
+                                               2.0, "about 1 (d0 = (R_i + R_j)/2)");
+      if (!bad.empty()) error->warning(FLERR, "Pair coeff sph/dp-contact {} {}: {}", i, j, bad);
+    }
 }
 
 /* ---------------------------------------------------------------------- */

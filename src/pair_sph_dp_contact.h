@@ -26,6 +26,7 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;    // set-up checks of the lengths against the spacing (first run)
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -44,6 +45,7 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   // fraction of critical normal damping
   double **kn, **ks, **mu, **d0, **zeta;
   int phase_index;
+  int setup_checked = 0;    // setup()'s checks done
   int size_history;
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;

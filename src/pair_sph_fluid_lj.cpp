@@ -33,6 +33,7 @@
 #include "pair_sph_fluid_lj.h"
 
 #include "atom.h"
+#include "cdsph_checks.h"
 #include "cdsph_coupling.h"
 #include "cdsph_fluid_terms.h"
 #include "cdsph_util.h"
@@ -55,7 +56,7 @@ using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 static constexpr double UNSET = -1.0;
-enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE };
+enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE, COMM_WALLCHECK };
 
 /* ---------------------------------------------------------------------- */
 
@@ -93,7 +94,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   uniform_type = -1;
   dt_limit = {0.0, 0.0, ""};
   comm_forward = 5;
-  comm_reverse = 6;
+  comm_reverse = 8;    // 8: setup()'s wall check; 6: the wall sums; 3: XSPH
 }
 
 /* ---------------------------------------------------------------------- */
@@ -965,6 +966,138 @@ void PairSPHFluidLJ::init_style()
   }
 }
 
+/* ----------------------------------------------------------------------
+   at the first run: h and the repulsion range r0 against the water's spacing (m/rho)^(1/dim),
+   the kernel support against the box, and the walls' thickness (wall_check)
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::setup()
+{
+  if (setup_checked || !allocated) return;
+  setup_checked = 1;
+  const int dim = domain->dimension;
+  const auto sp = type_spacing(atom, dim, world, phase_index, 1u << WATER);
+  wall_check();
+  if (comm->me != 0) return;
+  double hmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (setflag[i][i]) hmax = MAX(hmax, h[i][i]);
+    if (setflag[i][i]) {
+      const std::string bad =
+          spacing_mismatch("h", h[i][i], sp[i], dim, 0.5, 3.0, "about 1.2 to 2 (the decks' h/dx)");
+      if (!bad.empty()) error->warning(FLERR, "Pair coeff sph/fluid-lj {} {}: {}", i, i, bad);
+    }
+    // the default r0 = h/2 is the spacing only for h = 2 dx (seen: h 3 dx stopped at step 1); an
+    // r0 above the spacing repels water at rest from its walls, far below it lets water in
+    for (int j = 1; j <= atom->ntypes; j++) {
+      const int a = MIN(i, j), b = MAX(i, j);
+      if (!setflag[a][b] || r0sq[a][b] <= 0.0 || sp[i].s <= 0.0 || sp[j].s > 0.0) continue;
+      const bool given = r0_set[a][b] >= 0.0;
+      const std::string bad =
+          spacing_mismatch(given ? "r0" : "the default r0 = h/2", r0[a][b], sp[i], dim, 0.5, 1.1,
+                           "about 1 (the paper's r0 is the initial spacing)");
+      if (!bad.empty())
+        error->warning(FLERR, "Pair coeff sph/fluid-lj {} {}: {}: give 'r0 {:.6g}'", a, b, bad,
+                       sp[i].s);
+    }
+  }
+  const std::string box = support_vs_box(domain, SUPPORT * hmax);
+  if (!box.empty()) error->warning(FLERR, "Pair style sph/fluid-lj: h = {}: {}", hmax, box);
+}
+
+/* ----------------------------------------------------------------------
+   a wall thinner than the kernel support leaves the water beside it short of neighbours on the
+   wall's side: it leaks or blows up (seen: one wall layer with h = 2 dx stopping with a time-step
+   message). For each water particle with a boundary neighbour: the Shepard sum S = sum_j V_j W_ij
+   over water and boundary particles (itself included), -G = -sum_j V_j grad_i W_ij, which points
+   to where neighbours are missing, and D = sum_boundary V_j W_ij (x_j - x_i), which
+   points into the wall. A wall that fills the support gives S = 1 below the free surface, its
+   part S_w the mirror of the water's part S_f; a thin one leaves S < 0.97 with -G along D
+   (cos > 0.7) and S_w < 0.75 S_f. Not counted: a free surface at a wall (the wall above the water
+   keeps S_w about S_f) and a convex corner of a thick wall (S = 1).
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::wall_check()
+{
+  if (!list) return;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair, dim = domain->dimension;
+  double **x = atom->x;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
+  memory->create(wcheck, MAX(nall, 1), 8, "sph/fluid-lj:wcheck");
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 8; k++) wcheck[i][k] = 0.0;
+  auto volume = [&](int j) {
+    const int t = type[j];
+    const double m = atom->rmass ? atom->rmass[j] : atom->mass[t];
+    const double r = (phase[j] == WATER) ? rho[j] : (typeset[t] ? rho0[t] : 0.0);
+    return r > 0.0 ? m / r : 0.0;
+  };
+  // a: a water particle, b: its water or boundary neighbour at x_a - x_b = d
+  auto add = [&](int a, int b, const double *d, double r, double hh) {
+    if (phase[a] != WATER || (phase[b] != WATER && phase[b] != BOUNDARY)) return;
+    if (!newton_pair && a >= nlocal) return;
+    const double vb = volume(b);
+    const double w = vb * kernel_w(kernel, dim, r, hh);
+    const double g = (r > 0.0) ? vb * kernel_dw(kernel, dim, r, hh) / r : 0.0;
+    wcheck[a][0] += w;
+    for (int k = 0; k < 3; k++) wcheck[a][1 + k] += g * d[k];
+    if (phase[b] == BOUNDARY) {
+      for (int k = 0; k < 3; k++) wcheck[a][4 + k] -= w * d[k];
+      wcheck[a][7] += w;
+    }
+  };
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (typeset[type[i]] && setflag[type[i]][type[i]]) add(i, i, zero, 0.0, h[type[i]][type[i]]);
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      const int it = type[i], jt = type[j];
+      if (rsq >= cutsq[it][jt]) continue;
+      const double r = sqrt(rsq), md[3] = {-d[0], -d[1], -d[2]};
+      add(i, j, d, r, h[it][jt]);
+      add(j, i, md, r, h[it][jt]);
+    }
+  }
+  if (newton_pair) {
+    commflag = COMM_WALLCHECK;
+    comm->reverse_comm(this, 8);
+  }
+  double mine[3] = {0.0, 0.0, 1.0}, all[3];    // near a wall, short behind it, min S of those
+  for (int i = 0; i < nlocal; i++) {
+    const double *c = wcheck[i];
+    const double dd = sqrt(c[4] * c[4] + c[5] * c[5] + c[6] * c[6]);
+    if (phase[i] != WATER || dd <= 0.0) continue;
+    mine[0] += 1.0;
+    const double gg = sqrt(c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+    const double cosine = (gg > 0.0) ? -(c[1] * c[4] + c[2] * c[5] + c[3] * c[6]) / (gg * dd) : 0;
+    const double water = c[0] - c[7];    // the water's part of S
+    if (c[0] < 0.97 && cosine > 0.7 && c[7] < 0.75 * water) {
+      mine[1] += 1.0;
+      mine[2] = MIN(mine[2], c[0]);
+    }
+  }
+  memory->destroy(wcheck);
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&mine[2], &all[2], 1, MPI_DOUBLE, MPI_MIN, world);
+  if (all[1] > 0.0 && comm->me == 0) {
+    double hmax = 0.0;
+    for (int t = 1; t <= atom->ntypes; t++)
+      if (setflag[t][t]) hmax = MAX(hmax, h[t][t]);
+    error->warning(FLERR,
+                   "Pair style sph/fluid-lj: {:.0f} of {:.0f} water particles beside boundary "
+                   "particles miss neighbours on the wall's side (Shepard sum down to {:.3g}): "
+                   "the wall is thinner than the kernel support 2h = {} m or stands off the "
+                   "water by a gap; fill 2h behind the water with boundary particles",
+                   all[1], all[0], all[2], SUPPORT * hmax);
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairSPHFluidLJ::sound_speed(int phase, int type) const
@@ -1136,8 +1269,8 @@ int PairSPHFluidLJ::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   const int last = first + n;
-  const int ncol = (commflag == COMM_WALLSUM) ? 6 : 3;
-  double **a = (commflag == COMM_WALLSUM) ? wsum : xsph;
+  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : (commflag == COMM_WALLSUM) ? 6 : 3;
+  double **a = (commflag == COMM_WALLCHECK) ? wcheck : (commflag == COMM_WALLSUM) ? wsum : xsph;
   for (int i = first; i < last; i++)
     for (int k = 0; k < ncol; k++) buf[m++] = a[i][k];
   return m;
@@ -1146,8 +1279,8 @@ int PairSPHFluidLJ::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  const int ncol = (commflag == COMM_WALLSUM) ? 6 : 3;
-  double **a = (commflag == COMM_WALLSUM) ? wsum : xsph;
+  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : (commflag == COMM_WALLSUM) ? 6 : 3;
+  double **a = (commflag == COMM_WALLCHECK) ? wcheck : (commflag == COMM_WALLSUM) ? wsum : xsph;
   for (int i = 0; i < n; i++) {
     const int j = list[i];
     for (int k = 0; k < ncol; k++) a[j][k] += buf[m++];

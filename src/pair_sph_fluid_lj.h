@@ -27,6 +27,7 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;    // set-up checks of the lengths against the spacing (first run)
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -71,7 +72,8 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   // per type pair, derived in init_one for the hot loop
   double **ihsq, **wfac, **gfac, **eta2, **avc, **avb, **musum, **dfac, **r0sq;
 
-  int phase_index;    // index of i_phase in atom->ivector
+  int phase_index;          // index of i_phase in atom->ivector
+  int setup_checked = 0;    // setup()'s checks done
   int rho0_index;    // index of d_rho0 in atom->dvector (-1: none; solids then use the type's rho0)
   int nmax;
   double *pres;    // pressure of local and ghost atoms
@@ -89,11 +91,12 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   struct PairAcc {
     double f[3], drho;
   };
-  PairAcc *acc;        // force and drho/dt accumulated by the loop, added to atom->f, drho after
-  double **xsph;       // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
-  double **wsum;       // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
-  double **wvel;       // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
-  int commflag;        // which arrays the pack/unpack comm functions move
+  PairAcc *acc;     // force and drho/dt accumulated by the loop, added to atom->f, drho after
+  double **xsph;    // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
+  double **wsum;    // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
+  double **wvel;    // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
+  double **wcheck = nullptr;    // setup()'s wall check: S, G (3), D (3), S_w
+  int commflag;                 // which arrays the pack/unpack comm functions move
   int uniform_type;    // >0: every set type pair has the constants of (t,t); 0: not; -1: unknown
   bigint wall_list_build;     // neighbor->ncalls (reset every run) when wpairs was collected
   std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
@@ -114,6 +117,7 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   template <int DIM>
   bool wall_terms(const Loop &, const WaterI &, int j, double rsq, double *lv, double &frw);
   void find_uniform();
+  void wall_check();
   int role_of(int phase) const;
   template <int KERNEL> void wall_state(const double *);
   void grow(int);

@@ -22,6 +22,7 @@
 #include "pair_sph_rock_damage.h"
 
 #include "atom.h"
+#include "cdsph_checks.h"
 #include "cdsph_damage.h"
 #include "cdsph_rock_terms.h"
 #include "cdsph_util.h"
@@ -755,6 +756,35 @@ void PairSPHRockDamage::init_style()
                      "min(0.25 h, 0.3 dp)/c_p = {:.6g} s",
                      update->dt, dtmax);
   }
+}
+
+/* ----------------------------------------------------------------------
+   at the first run: h and dp against the spacing (m/rho)^(1/dim) of the rock's own particles,
+   the kernel support against the box (seen: h 5 m on a 0.2 m sample, a 3D run with 2D masses,
+   both ending steps later in a time-step message that named neither)
+------------------------------------------------------------------------- */
+
+void PairSPHRockDamage::setup()
+{
+  if (setup_checked || !allocated) return;
+  setup_checked = 1;
+  const int dim = domain->dimension;
+  const auto sp = type_spacing(atom, dim, world, phase_index, (1u << ROCK) | (1u << DP));
+  if (comm->me != 0) return;
+  double hmax = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    if (!setflag[t][t]) continue;
+    hmax = MAX(hmax, h[t][t]);
+    std::string bad =
+        spacing_mismatch("h", h[t][t], sp[t], dim, 0.5, 3.0, "about 1.2 (the decks' h/dx)");
+    if (!bad.empty()) error->warning(FLERR, "Pair coeff sph/rock-damage {} {}: {}", t, t, bad);
+    if (dp[t][t] == h[t][t]) continue;    // dp not given: pair_coeff warned already
+    bad = spacing_mismatch("dp", dp[t][t], sp[t], dim, 2.0 / 3.0, 1.5,
+                           "1 (dp is the initial particle spacing)");
+    if (!bad.empty()) error->warning(FLERR, "Pair coeff sph/rock-damage {} {}: {}", t, t, bad);
+  }
+  const std::string box = support_vs_box(domain, SUPPORT * hmax);
+  if (!box.empty()) error->warning(FLERR, "Pair style sph/rock-damage: h = {}: {}", hmax, box);
 }
 
 double PairSPHRockDamage::sound_speed(int phase, int type) const
