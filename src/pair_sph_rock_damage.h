@@ -27,6 +27,7 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;    // set-up checks of the lengths against the spacing (first run)
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -74,6 +75,7 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   double w_self;                           // shape w(0)
 
   int phase_index, s_index, ds_index, dmg_index;
+  int setup_checked = 0;               // setup()'s checks done
   std::vector<double> nres;            // per type: friction N of broken particles (damaged_stress)
   CDSPH::DamageModel *damage_model;    // fix cdsph/fracture mode softening, or nullptr
   double visc_dissipated;    // energy dissipated by the artificial viscosity on this rank (J)
