@@ -54,13 +54,9 @@ def calibrate(deck, target_modulus: float, target_ucs: float, workdir, E0: float
     written every 1e-6 s (the brittle decks' calibration); "first-peak": issue 15's fixed
     measures (cdsph.rock.progressive: the first peak, the modulus over 20-50% of it) as the deck's
     default output samples them. ``progress``: a tqdm bar over the runs (at most ``max_iter``)
-    with the time left if all were needed; ``log`` then writes through it."""
-    from tqdm import tqdm
-
-    with tqdm(total=max_iter, desc=f"calibrate {Path(deck).name}", unit="run",
-              disable=not progress, dynamic_ncols=True,
-              bar_format="{desc}: {n}/{total} {unit}s |{bar}| {elapsed} elapsed, at most "
-                         "{remaining} left") as bar:
+    with the time left if all were needed, on a terminal; ``log`` then writes through it."""
+    with launch.progress_bar(max_iter, f"calibrate {Path(deck).name}", "run", progress,
+                             "at most") as bar:
         return _calibrate(deck, target_modulus, target_ucs, workdir, E0, c0, sigt0, phi, tol,
                           max_iter, extra, np_, bar.write if progress else log, metric, bar)
 
@@ -86,7 +82,6 @@ def _calibrate(deck, target_modulus, target_ucs, workdir, E0, c0, sigt0, phi, to
         t_end = (1.6 if metric == "max" else 3.0) * target_ucs / target_modulus * H / v_load
         vars = {**extra, "E": E, "c": s * c0, "sigt": s * sigt0, "phi": phi, "t_end": t_end}
         tab = launch.run_deck(deck, Path(workdir) / f"iter{it}", vars, np_)
-        bar.update()
         if metric == "max":
             r = rock.stress_strain(tab)
         else:
@@ -101,6 +96,7 @@ def _calibrate(deck, target_modulus, target_ucs, workdir, E0, c0, sigt0, phi, to
         log(f"calibrate {it}: E = {E:.5g} Pa, c = {s * c0:.5g} Pa, sigma_t = {s * sigt0:.5g} Pa -> "
             f"modulus {r.modulus:.5g} Pa ({100 * (r.modulus / target_modulus - 1):+.2f}%), "
             f"UCS {r.ucs:.5g} Pa ({100 * (r.ucs / target_ucs - 1):+.2f}%)")
+        bar.update()
         if abs(r.modulus / target_modulus - 1) < tol and abs(r.ucs / target_ucs - 1) < tol:
             return Calibration(E, s * c0, s * sigt0, phi, r.modulus, r.ucs, target_modulus,
                                target_ucs, it, True, hist)

@@ -15,6 +15,7 @@ import argparse
 import os
 import shutil
 import subprocess
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -60,6 +61,21 @@ def name_value(text: str) -> tuple[str, str]:
     if not eq or not name.strip() or not value.strip() or any(c.isspace() for c in name):
         raise argparse.ArgumentTypeError(f"expected NAME=VALUE (e.g. dx=0.001), got {text!r}")
     return name, value
+
+
+def progress_bar(total: int, desc: str, unit: str, show: bool = True, left: str = ""):
+    """A tqdm bar of ``total`` ``unit``s with the time elapsed and the estimated time left
+    (``left``: words before it, e.g. "at most"), shown only if ``show`` and stdout is a
+    terminal. Under mpirun stdout is always one (Open MPI gives the ranks a pseudo-terminal), of
+    0 x 0 characters, on which tqdm would hide the bar: the size comes from shutil (80 x 24 when
+    the terminal has none)."""
+    from tqdm import tqdm
+
+    cols, rows = shutil.get_terminal_size()
+    return tqdm(total=total, desc=desc, unit=unit, disable=None if show else True,
+                file=sys.stdout, ncols=cols, nrows=rows,
+                bar_format="{desc}: {n}/{total} {unit}s |{bar}| {elapsed} elapsed, "
+                           + (f"{left} " if left else "") + "{remaining} left")
 
 
 def lammps_args(vars_: dict | None = None, input_: str | Path | None = None,

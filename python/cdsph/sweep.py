@@ -23,8 +23,10 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
     ``groups`` groups (rank r in group r % groups), each runs its share of the scenarios one after
     the other (round robin in the given order) with one LAMMPS instance on its ranks. Returns, on
     world rank 0, the names that finished; a failed scenario is reported and the rest go on.
-    ``progress``: world rank 0 shows a tqdm bar of its group's share with the time left (the
-    shares are round robin, so the estimate is the sweep's), and logs through it."""
+    Each group leader logs each scenario with the time its group has left (the mean so far
+    times the scenarios to go). ``progress``: world rank 0 also shows a tqdm bar of its group's
+    share with that estimate (the shares are round robin, so its estimate is the sweep's), and
+    logs through it."""
     from mpi4py import MPI
 
     world = comm or MPI.COMM_WORLD
@@ -40,7 +42,8 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
     mine = [n for i, n in enumerate(names) if i % groups == color]
     done = []
     t0 = time.time()
-    bar = _bar(mine, color, groups, progress and rank == 0)
+    bar = launch.progress_bar(len(mine), f"QYS sweep, group {color} of 0..{groups - 1}",
+                              "scenario", progress and rank == 0)
     log = bar.write if not bar.disable else log
     for k, name in enumerate(mine):
         ts = time.time()
@@ -55,9 +58,11 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
         if ok:
             done.append(name)
         if sub.Get_rank() == 0:
+            el = time.time() - t0
             log(f"[group {color}, {sub.Get_size()} rank(s)] {name} "
                 f"{'done' if ok else 'failed'} in {time.time() - ts:.0f} s "
-                f"({k + 1}/{len(mine)} of this group, {time.time() - t0:.0f} s elapsed)")
+                f"({k + 1}/{len(mine)} of this group, {el:.0f} s elapsed, about "
+                f"{el / (k + 1) * (len(mine) - k - 1):.0f} s left)")
             sys.stdout.flush()
         bar.update()
     bar.close()
@@ -66,16 +71,6 @@ def run(names: list[str], groups: int, outdir: str | Path, lmp_vars: dict | None
     if rank == 0:
         return [n for n in names if any(n in d for d in alld)]
     return []
-
-
-def _bar(mine: list[str], color: int, groups: int, show: bool):
-    """The progress bar of group ``color``'s share (disabled unless ``show``)."""
-    from tqdm import tqdm
-
-    return tqdm(total=len(mine), desc=f"QYS sweep, group {color + 1} of {groups}",
-                unit="scenario", disable=not show, file=sys.stderr, dynamic_ncols=True,
-                bar_format="{desc}: {n}/{total} {unit}s |{bar}| {elapsed} elapsed, "
-                           "{remaining} left")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
