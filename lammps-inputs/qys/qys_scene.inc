@@ -204,7 +204,8 @@ fix             bout all print $(ternary(round(v_dt_out/v_dt)>1,round(v_dt_out/v
                 title "# time sigma_top sigma_right sigma_bottom sigma_left"
 fix             balanced all halt 10 v_stopped == 1 error continue
 thermo          200
-thermo_style    custom step time v_s_top v_s_rgt v_s_bot v_s_lft cpu
+thermo_style    custom step time v_s_top v_s_rgt v_s_bot v_s_lft cpu cpuremain
+thermo_modify   flush yes
 run             $(round(v_t_balance/v_dt))
 if "$(v_stopped) == 0" then "print 'WARNING: QYS in-situ stress: the servos had not stopped by t_balance = ${t_balance} s (run longer with -var t_balance); the excavation starts from the stress reached'"
 unfix           balanced
@@ -256,5 +257,6 @@ dump            snap all custom $(ternary(round(v_t_dump/v_dt)>1,round(v_t_dump/
                 ${out}.dump id type x y vx vy i_phase i_crack
 dump_modify     snap sort id
 thermo          $(ternary(round(0.02/v_dt)>1,round(0.02/v_dt),1))
-thermo_style    custom step time v_sigma_v v_sigma_h v_disp v_nt v_ns v_cave_p v_cave_v cpu
+thermo_style    custom step time v_sigma_v v_sigma_h v_disp v_nt v_ns v_cave_p v_cave_v cpu cpuremain
+thermo_modify   flush yes
 run             ${nsteps}
