@@ -193,6 +193,17 @@ def test_log_of_a_run_that_did_not_finish(files, tmp_path):
     assert lg.runs[0]["Time"].tolist() == [0.0, 0.1] and lg.performance[0]["katom-step/s"] == 80.0
 
 
+def test_log_rows_with_nan_are_kept(tmp_path):
+    """lammps.formats.LogFile skips thermo rows with letters (nan, inf: a run that blew up); the
+    reader keeps them, as the stability maps need them."""
+    f = tmp_path / "blown.lammps"
+    f.write_text(LOG.replace("       100   0.1            0.5",
+                             "        50   0.05           nan\n       100   0.1            inf"))
+    lg = io.read_log(f)
+    np.testing.assert_array_equal(lg.thermo("CPU"), [0.0, np.nan, np.inf])
+    assert lg.thermo("Step").tolist() == [0.0, 50.0, 100.0]
+
+
 # ------------------------------------------------------------------- runs in progress
 
 def test_truncated_table_is_read_to_its_last_complete_row(files, tmp_path):

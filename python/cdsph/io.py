@@ -162,13 +162,15 @@ _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps 
                    re.M)
 _PERF = re.compile(r"^Performance:(.*)", re.M)
 _LAMMPS = re.compile(r"^(LAMMPS \(|\s*Step\s)", re.M)
+_NONFINITE = re.compile(r"^\s*\d+\s(.*\s)?[-+]?(nan|inf)\b", re.M | re.I)
 
 
 def read_log(path: str | Path) -> Log:
     """The thermo blocks of the finished runs of a LAMMPS log (lammps.formats.LogFile, the LAMMPS
     Python module's reader) and its Loop time and Performance lines (which LogFile does not read).
     A log whose run stopped early has no block for that run; a file that is no LAMMPS log (no
-    banner, no thermo header) is a CdsphInputError."""
+    banner, no thermo header) is a CdsphInputError. LogFile skips thermo rows with letters in
+    them, so a log with nan or inf values (a run that blew up) is read by ``_thermo_blocks``."""
     from lammps.formats import LogFile
 
     text = read_text(path, "a LAMMPS log")
@@ -176,11 +178,11 @@ def read_log(path: str | Path) -> Log:
         raise CdsphInputError(f"{path}: expected a LAMMPS log (a 'LAMMPS (...)' banner or thermo "
                               f"'Step ...' lines), found {_first_line(text)!r}")
     try:
-        lf = LogFile(str(path))
+        blocks = _thermo_blocks(text) if _NONFINITE.search(text) else LogFile(str(path)).runs
     except Exception as e:  # noqa: BLE001 - LogFile raises bare Exceptions on odd logs
         raise CdsphInputError(f"{path}: LAMMPS's log reader failed: {e}") from None
     runs = []
-    for k, r in enumerate(lf.runs):
+    for k, r in enumerate(blocks):
         if len({len(v) for v in r.values()}) > 1:
             raise CdsphInputError(f"{path}: thermo block {k + 1} has rows of different widths "
                                   f"(lines printed between the thermo rows?)")
@@ -191,6 +193,25 @@ def read_log(path: str | Path) -> Log:
             for m in _PERF.findall(text)]
     return Log(runs, [float(m[0]) for m in loops], [int(m[2]) for m in loops],
                [int(m[3]) for m in loops], perf)
+
+
+def _thermo_blocks(text: str) -> list[dict[str, list[float]]]:
+    """The thermo blocks of the finished runs, rows of the header's width whose values are all
+    numbers, nan and inf included (what LogFile does not keep)."""
+    runs, names, rows = [], None, []
+    for line in text.splitlines():
+        parts = line.split()
+        if parts[:1] == ["Step"]:
+            names, rows = parts, []
+        elif line.startswith("Loop time of") and names is not None:
+            runs.append({n: [r[k] for r in rows] for k, n in enumerate(names)})
+            names = None
+        elif names is not None and len(parts) == len(names):
+            try:
+                rows.append([float(v) for v in parts])
+            except ValueError:
+                pass
+    return runs
 
 
 def _first_line(text: str) -> str:

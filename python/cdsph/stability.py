@@ -88,8 +88,8 @@ def run(deck: str | Path, folder: str | Path, vars_: dict, dx: float, workdir: s
                                                  f"{run.output.strip()[-200:]}")
     ke_max, t_reached = float("nan"), float("nan")
     if log.exists():
-        lg = io.read_log(log)
-        try:
+        try:    # an empty log (LAMMPS stopped before writing) is a CdsphInputError, a ValueError
+            lg = io.read_log(log)
             ke = lg.thermo("KinEng")
             tt = lg.thermo("Time")
             ke_max = float(np.nanmax(ke)) if len(ke) else float("nan")
