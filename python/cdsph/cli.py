@@ -2,7 +2,8 @@
 
 Input that is not what a command expects (a missing, empty or other file, a LAMMPS run that
 failed) ends the command with one line, ``<prog> <command>: <what was expected, what was
-found>``, and exit status 2; warnings (a file read up to its last complete row) are one line too.
+found>``, and exit status 2 (1 for a failed LAMMPS run, with its ERROR line); warnings (a file
+read up to its last complete row) are one line too.
 """
 
 from __future__ import annotations
@@ -102,8 +103,7 @@ def _log(args) -> int:
     lg = io.read_log(args.log)
     if not lg.loop_times:
         raise io.CdsphInputError(f"{args.log}: expected a finished run (a 'Loop time of ...' "
-                                 f"line), found {len(lg.runs)} finished thermo blocks and none "
-                                 "(a run in progress or stopped by an error?)")
+                                 "line), found none (a run in progress, or stopped by an error?)")
     print(f"{args.log}: {sum(lg.steps)} steps, {lg.atoms[-1] if lg.atoms else 0} atoms, "
           f"loop time {sum(lg.loop_times):.3f} s, {lg.particle_steps_per_second():.4g} particle-steps/s")
     return 0
