@@ -12,6 +12,7 @@
 #include "version.h"
 
 #include "cdsph_timestep.h"
+#include "compute_cdsph_atom.h"
 #include "compute_sph_probe.h"
 #include "fix_cdsph_eps.h"
 #include "fix_cdsph_fracture.h"
@@ -68,6 +69,11 @@ static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
   return new ComputeSPHProbe(lmp, argc, argv);
 }
 
+static Compute *cdsph_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeCDSPHAtom(lmp, argc, argv);
+}
+
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   lammpsplugin_t plugin;
@@ -117,6 +123,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "sph/probe";
   plugin.info = "CDSPH kernel-weighted pressure/density probe";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &probe_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/atom";
+  plugin.info = "CDSPH per-atom pressure, stress invariants and damage from the pair styles";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &cdsph_atom_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "command";

@@ -11,7 +11,10 @@ PairStyle(sph/rock-damage,PairSPHRockDamage);
 #ifndef LMP_PAIR_SPH_ROCK_DAMAGE_H
 #define LMP_PAIR_SPH_ROCK_DAMAGE_H
 
+#include "atom.h"
+#include "cdsph_damage.h"
 #include "cdsph_interface.h"
+#include "cdsph_materials.h"
 #include "pair.h"
 
 #include <vector>
@@ -59,6 +62,28 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   void request_smoothed_stress() { smooth_wanted = 1; }
   double **smoothed_stress() const { return ssm; }    // 6 components + Shepard weight, local
   double max_smoothing_length() const;
+
+  // for compute cdsph/atom, valid after init_style: whether a type has coefficients, and the
+  // stress of particle i of such a type as the momentum equation takes it (Pa; xx yy zz xy xz yz,
+  // tension positive): -P I + S with P = K (rho/rho0 - 1) of its type, degraded by its damage
+  // d_dmg where that has begun (CDSPH::damaged_stress), as pack_records degrades it
+  bool has_coefficients(int type) const
+  {
+    return allocated && type >= 1 && type <= atom->ntypes && setflag[type][type];
+  }
+  void particle_stress(int i, double *sigma) const
+  {
+    const int t = atom->type[i];
+    const double p = CDSPH::rock_pressure(K[t], atom->rho[i], rho0[t]);
+    const double *s = atom->darray[s_index][i];
+    for (int k = 0; k < 6; k++) sigma[k] = k < 3 ? s[k] - p : s[k];
+    const double D = dmg_index >= 0 ? atom->dvector[dmg_index][i] : 0.0;
+    if (D > 0.0) {
+      double c[6];
+      for (int k = 0; k < 6; k++) c[k] = sigma[k];
+      CDSPH::damaged_stress(c, D, nres[t], sigma);
+    }
+  }
 
  protected:
   int kernel;
