@@ -15,7 +15,10 @@ fix             out all print ${every} "${t} ${front} ${height}" append ${out}.d
 compute         rho all sph/rho/atom
 variable        dumpevery index 0
 if "${dumpevery} > 0" then "dump snap water custom ${dumpevery} ${out}.lammpstrj id type x y vx vy c_rho"
+variable        t_dump index 0.1                   # <out>.dump interval (s; ../cdsph_dump.inc)
+include         ../cdsph_dump.inc
 thermo          $(ternary(round(0.05/v_dt)>1,round(0.05/v_dt),1))
 thermo_style    custom step time v_front v_height ke cpu
 run             ${nsteps}
+include         ../cdsph_dump_end.inc
 write_dump      all custom ${out}.final.dump id type x y z vx vy vz c_rho modify sort id format float %.16g

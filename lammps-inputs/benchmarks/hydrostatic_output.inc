@@ -21,9 +21,12 @@ thermo_style    custom step time c_pb c_pm ke cpu
 # settle: damp the acoustic start-up transient (quarter period 2H/c0 = 0.05 s at c0 = 40 m/s) with
 # a viscous drag of relaxation time 0.05 s for the first half, then run the second half undamped
 variable        gamma equal ${m}/0.05
+variable        t_dump index 0.5                   # <out>.dump interval (s; ../cdsph_dump.inc)
+include         ../cdsph_dump.inc
 variable        nsettle equal round(${nsteps}/2)
 fix             settle water viscous ${gamma}
 run             ${nsettle}
 unfix           settle
 run             $(v_nsteps-v_nsettle)
+include         ../cdsph_dump_end.inc
 write_dump      all custom ${out}.final.dump id type x y z vx vy vz c_rho modify sort id format float %.16g

@@ -39,6 +39,8 @@ fix             out all print ${every} "${t} ${strain} ${stress} ${nt} ${ns} ${n
 # -var dump_dt T: the crack pattern (i_crack, d_dmg, i_phase) every T s in <out>.pattern.dump
 variable        dump_dt index 0
 if "${dump_dt} > 0" then "dump pattern all custom $(round(v_dump_dt/v_dt)) ${out}.pattern.dump id x y i_phase i_crack d_dmg" "dump_modify pattern sort id"
+variable        t_dump index 2.5e-4                # <out>.dump interval (s; ../cdsph_dump.inc)
+include         ../cdsph_dump.inc
 thermo          $(ternary(round(1.0e-3/v_dt)>1,round(1.0e-3/v_dt),1))
 thermo_style    custom step time v_strain v_stress v_nt v_ns cpu
 # fragments thrown farther than a sample width from a broken sample leave the box: the run goes
@@ -46,3 +48,4 @@ thermo_style    custom step time v_strain v_stress v_nt v_ns cpu
 # thermo_style, which resets it
 thermo_modify   lost warn
 run             ${nsteps}
+include         ../cdsph_dump_end.inc

@@ -4,7 +4,8 @@
 #        [-var t_dump 0.25] [-var seed 20151]
 # Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v",
 # <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
-# and <out>.dump (id type x y vx vy i_phase i_crack every t_dump s of the excavation phase).
+# and <out>.dump every t_dump s of the excavation phase (id type x y vx vy i_phase i_crack,
+# pressure, stress, damage: ../cdsph_dump.inc; -var image 1 adds crack pictures).
 #
 # Default dx 1 m: the stage reached and the displacement of the measuring point agree with dx
 # 0.5 m (within 7%), the crack counts do not (half the cracked area); it keeps the sweep of all 20
@@ -253,10 +254,9 @@ print           "# in-situ: top $(f_ltop[1]:%.6g) right $(f_lrgt[1]:%.6g) bottom
 fix             out all print ${every} "${t} ${sigma_v} ${sigma_h} ${disp} ${nt} ${ns} ${cave_p} ${cave_v}" &
                 append ${out}.dat screen no &
                 title "# time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v"
-dump            snap all custom $(ternary(round(v_t_dump/v_dt)>1,round(v_t_dump/v_dt),1)) &
-                ${out}.dump id type x y vx vy i_phase i_crack
-dump_modify     snap sort id
+include         ../cdsph_dump.inc
 thermo          $(ternary(round(0.02/v_dt)>1,round(0.02/v_dt),1))
 thermo_style    custom step time v_sigma_v v_sigma_h v_disp v_nt v_ns v_cave_p v_cave_v cpu cpuremain
 thermo_modify   flush yes
 run             ${nsteps}
+include         ../cdsph_dump_end.inc
