@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up CDSPH for LAMMPS on a Debian machine: system packages, LAMMPS 4Feb2025 source
 # (Debian's source archive, sha256-checked), build/lmp with this package's styles compiled in,
-# and .venv with numpy, MDAnalysis, mpi4py (built against Open MPI), matplotlib, pytest, the
+# and .venv with numpy, MDAnalysis, meshio, mpi4py (built against Open MPI), matplotlib, pytest, the
 # LAMMPS Python module bound to build/liblammps.so and this project's package cdsph.
 #
 #   bash scripts/setup.sh                 # everything; a second run with nothing changed takes seconds
@@ -44,10 +44,10 @@ grep -q "sph/fluid-lj" build/lmp-styles.txt || { echo "[setup] build/lmp lacks t
 py=python3
 [ -x .venv/bin/python ] || { log "creating .venv"; $py -m venv .venv; }
 vpy="$top/.venv/bin/python"
-if ! "$vpy" -c "import numpy, scipy, matplotlib, MDAnalysis, tqdm, pytest" 2>/dev/null; then
-  log "installing numpy, scipy, matplotlib, MDAnalysis, tqdm, pytest"
+if ! "$vpy" -c "import numpy, scipy, matplotlib, MDAnalysis, tqdm, meshio, pytest" 2>/dev/null; then
+  log "installing numpy, scipy, matplotlib, MDAnalysis, tqdm, meshio, pytest"
   "$vpy" -m pip install -q --upgrade pip
-  "$vpy" -m pip install -q numpy scipy matplotlib MDAnalysis tqdm pytest
+  "$vpy" -m pip install -q numpy scipy matplotlib MDAnalysis tqdm meshio pytest
 fi
 if ! "$vpy" -c "import mpi4py" 2>/dev/null; then
   log "building mpi4py against Open MPI"

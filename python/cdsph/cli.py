@@ -284,6 +284,13 @@ def _eps_plot(args) -> int:
     return 0
 
 
+def _vtk(args) -> int:
+    from . import vtk
+
+    print("wrote", vtk.write(args.dump, args.output, dt=args.dt))
+    return 0
+
+
 def _qys(args) -> int:
     from . import qys
     from .report import qys_report
@@ -365,6 +372,14 @@ def build_parser(prog: str = "cdsph") -> argparse.ArgumentParser:
     ep.add_argument("dump", help="eps_contours.in's dump")
     ep.add_argument("-o", "--output", required=True, help="PNG to write")
     ep.set_defaults(func=_eps_plot)
+    vt = sub.add_parser("vtk", help="XML VTK files of a dump for ParaView: a .vtu per frame with "
+                        "every per-atom column, and a .pvd time series")
+    vt.add_argument("dump", help="a LAMMPS text dump (a deck's <out>.dump)")
+    vt.add_argument("-o", "--output", required=True,
+                    help="folder to write <stem>_<frame>.vtu and <stem>.pvd into")
+    vt.add_argument("--dt", type=float, help="time step (s): the .pvd's times are step x dt for "
+                    "a dump without ITEM: TIME (-var dump_time 1 writes it)")
+    vt.set_defaults(func=_vtk)
     q = sub.add_parser("qys", help="QYS tunnel report: stages, turning points, risk, figures")
     q.add_argument("dat", nargs="+", help="QYS runs' .dat (side and dip from the header; the "
                    ".dump beside each for pictures)")
