@@ -15,7 +15,8 @@ from . import io, metrics, physics, reference  # noqa: E402
 
 
 def _save(fig, out: str | Path) -> Path:
-    fig.tight_layout()
+    if fig.get_layout_engine() is None:    # a figure made with layout="constrained" keeps it
+        fig.tight_layout()
     out = Path(out)
     fig.savefig(out, dpi=120)
     plt.close(fig)
@@ -202,15 +203,29 @@ def ucs_dip(result: dict, out: str | Path, paper: dict | None = None) -> Path:
     return _save(fig, out)
 
 
+# the colours of particle_colours, for legends
+PARTICLE_LEGEND = (("rock matrix", "#b0b0b0"), ("bedding", "#d9c08c"), ("water", "#1f77b4"),
+                   ("tensile crack", "#ff8c00"), ("shear crack", "#d62728"))
+
+
 def particle_colours(fr) -> list:
     """Colours of a dump frame's particles: intact rock grey, bedding (type 2) tan, water blue,
-    tensile cracks orange, shear cracks red (the paper's Figs. 4-5 colours for the cracks)."""
+    tensile cracks orange, shear cracks red (the paper's Figs. 4-5 colours for the cracks;
+    PARTICLE_LEGEND names them)."""
     ph, cr = fr["i_phase"].astype(int), fr["i_crack"].astype(int)
     col = np.where(fr["type"].astype(int) == 2, "#d9c08c", "#b0b0b0").astype(object)
     col[ph == 0] = "#1f77b4"
     col[cr == 1] = "#ff8c00"
     col[cr == 2] = "#d62728"
     return list(col)
+
+
+def _particle_legend(where, **kw):
+    """A legend of PARTICLE_LEGEND's colours on ``where`` (an axes or a (sub)figure)."""
+    from matplotlib.patches import Patch
+
+    handles = [Patch(facecolor=c, edgecolor="none", label=n) for n, c in PARTICLE_LEGEND]
+    return where.legend(handles=handles, fontsize=7, frameon=False, **kw)
 
 
 def crack_pattern(frames: dict, out: str | Path, ncol: int = 3) -> Path:
@@ -313,13 +328,13 @@ def _qys_frames(tab, dump, times) -> list:
     return frames[:6]
 
 
-def _qys_monitors(fig, gs, tab, side: str, st) -> list:
-    """The three monitor panels of qys_scenario (stress and displacement, cracks, cave pressure
-    and speed with TP1/PP/TP2); returns their main axes."""
+def _qys_monitors(axes, tab, side: str, st) -> list:
+    """The three monitor panels of qys_scenario on ``axes`` (stress and displacement, cracks,
+    cave pressure and speed with TP1/PP/TP2); returns them."""
     from . import qys
 
     t = tab["time"]
-    ax1 = fig.add_subplot(gs[0, 0:3])
+    ax1, ax2, ax3 = axes
     name = "sigma_h" if side in ("roof", "bottom") else "sigma_v"
     ax1.plot(t, qys.monitor_stress(tab, side) / 1e6, "k-", lw=1, label=name)
     ax1.set_xlabel("time (s)")
@@ -327,13 +342,11 @@ def _qys_monitors(fig, gs, tab, side: str, st) -> list:
     ax1b = ax1.twinx()
     ax1b.plot(t, tab["disp"], "g-", lw=1)
     ax1b.set_ylabel("displacement (m)", color="g")
-    ax2 = fig.add_subplot(gs[0, 4:7])
     ax2.plot(t, tab["cracks_tensile"], color="#ff8c00", label="tensile")
     ax2.plot(t, tab["cracks_shear"], color="#d62728", label="shear")
     ax2.set_xlabel("time (s)")
     ax2.set_ylabel("cracked particles")
     ax2.legend(fontsize=7)
-    ax3 = fig.add_subplot(gs[0, 8:11])
     ax3.plot(t, tab["cave_p"] / 1e6, "b-", lw=1)
     ax3.set_xlabel("time (s)")
     ax3.set_ylabel("cave pressure (MPa)", color="b")
@@ -369,7 +382,9 @@ def qys_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = Non
                  times=(0.25, 0.5, 1.0, 2.0)) -> Path:
     """Figure like the paper's Figs. 8-16 for one QYS scenario: monitor stress and displacement,
     crack counts, cave pressure and speed with TP1/PP/TP2 and the stages, and particle snapshots
-    (from ``dump``) near ``times``."""
+    (from ``dump``) near ``times``, with axes in metres and a legend of the particle colours. The
+    layout is matplotlib's constrained layout (the twin axes of the monitors are not compatible
+    with tight_layout): the monitors in one row, the snapshots in the next."""
     from . import qys
 
     tab = io.read_dat(dat)
@@ -378,21 +393,26 @@ def qys_scenario(dat: str | Path, out: str | Path, dump: str | Path | None = Non
                     disp=tab["disp"])
     frames = _qys_frames(tab, dump, times)
     ncol = max(3, len(frames))
-    fig = plt.figure(figsize=(max(3.2 * ncol, 12.0), 6.6 if frames else 3.3))
-    gs = fig.add_gridspec(2 if frames else 1, 12, wspace=0.6)
-    _qys_stage_bands(_qys_monitors(fig, gs, tab, side, st), st, tab["time"][-1])
-    for i, (tt, fr) in enumerate(frames):
-        w12 = 12 // max(len(frames), 1) if 12 % max(len(frames), 1) == 0 else 2
-        ax = fig.add_subplot(gs[1, i * w12:(i + 1) * w12])
-        x, y = fr["x"], fr["y"]
-        col = np.array(particle_colours(fr), dtype=object)
-        w = (np.abs(x - 35) < 20) & (np.abs(y - 35) < 20)
-        ax.scatter(x[w], y[w], c=list(col[w]), s=3.0, marker="s", linewidths=0)
-        ax.set_aspect("equal")
-        ax.set_xlim(15, 55)
-        ax.set_ylim(15, 55)
-        ax.set_title(f"t = {tt:.2f} s", fontsize=8)
-        ax.tick_params(labelsize=6)
+    fig = plt.figure(figsize=(max(3.2 * ncol, 12.0), 7.4 if frames else 3.4), layout="constrained")
+    top, bottom = fig.subfigures(2, 1, height_ratios=[1.0, 1.25]) if frames else (fig, None)
+    axes = top.subplots(1, 3, gridspec_kw={"wspace": 0.15})
+    _qys_stage_bands(_qys_monitors(axes, tab, side, st), st, tab["time"][-1])
+    if frames:
+        snaps = bottom.subplots(1, len(frames), sharey=True, squeeze=False)[0]
+        for k, (ax, (tt, fr)) in enumerate(zip(snaps, frames)):
+            x, y = fr["x"], fr["y"]
+            col = np.array(particle_colours(fr), dtype=object)
+            w = (np.abs(x - 35) < 20) & (np.abs(y - 35) < 20)
+            ax.scatter(x[w], y[w], c=list(col[w]), s=3.0, marker="s", linewidths=0)
+            ax.set_aspect("equal")
+            ax.set_xlim(15, 55)
+            ax.set_ylim(15, 55)
+            ax.set_title(f"t = {tt:.2f} s", fontsize=8)
+            ax.set_xlabel("x (m)", fontsize=7)
+            if k == 0:
+                ax.set_ylabel("y (m)", fontsize=7)
+            ax.tick_params(labelsize=6)
+        _particle_legend(bottom, loc="outside right center")
     fig.suptitle(f"{Path(dat).stem}: stage {qys.STAGE_NAMES[st.stage - 1]} reached", fontsize=9)
     return _save(fig, out)
 
