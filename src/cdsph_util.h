@@ -94,15 +94,34 @@ namespace CDSPH {
     return any;
   }
 
-  // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values
+  // multi-resolution (pair_modify mix arithmetic): a type pair without pair_coeff whose I I and
+  // J J have one is mixed from them in init_one (symmetric, so momentum stays exact)
+  inline bool mixable(int **setflag, bool arithmetic, int i, int j)
+  {
+    return arithmetic && !setflag[i][j] && setflag[i][i] && setflag[j][j];
+  }
+
+  // the error of a type pair that is neither set nor mixable
+  inline void unset_pair(const char *file, int line, Error *error, const std::string &style, int i,
+                         int j)
+  {
+    error->all(file, line,
+               "Pair style {}: pair_coeff for types {} {} is not set: give it, or give {} {} and "
+               "{} {} and 'pair_modify mix arithmetic' to mix it from them (multi-resolution)",
+               style, i, j, i, i, j, j);
+  }
+
+  // restart files: for every type pair i <= j, setflag and, when set, the arrays' [i][j] values;
+  // a mixed pair is written as set, with the values init_one mixed
   inline void write_pair_values(FILE *fp, int n, int **setflag,
-                                std::initializer_list<double **> arrays)
+                                std::initializer_list<double **> arrays, bool arithmetic = false)
   {
     std::vector<double> buf;
     for (int i = 1; i <= n; i++)
       for (int j = i; j <= n; j++) {
-        fwrite(&setflag[i][j], sizeof(int), 1, fp);
-        if (!setflag[i][j]) continue;
+        const int set = (setflag[i][j] || mixable(setflag, arithmetic, i, j)) ? 1 : 0;
+        fwrite(&set, sizeof(int), 1, fp);
+        if (!set) continue;
         buf.clear();
         for (auto a : arrays) buf.push_back(a[i][j]);
         fwrite(buf.data(), sizeof(double), buf.size(), fp);

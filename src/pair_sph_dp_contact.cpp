@@ -341,11 +341,15 @@ void PairSPHDPContact::init_style()
   double dtmax = 0.0;
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
-      if (!setflag[i][j] || kn[i][j] <= 0.0) continue;
+      // a mixed pair (init_one, after this) takes the mean stiffness of its two types
+      const bool mix = mixable(setflag, mix_flag == ARITHMETIC, i, j);
+      if (!setflag[i][j] && !mix) continue;
+      const double kij = mix ? 0.5 * (kn[i][i] + kn[j][j]) : kn[i][j];
+      if (kij <= 0.0) continue;
       const double mi = mmin[i], mj = mmin[j];
       if (mi == none && mj == none) continue;
       const double meff = (mi == none) ? mj : (mj == none) ? mi : mi * mj / (mi + mj);
-      const double dt = contact_timestep(meff, kn[i][j]);
+      const double dt = contact_timestep(meff, kij);
       if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
     }
   dt_limit = {dtmax, 0.0,
@@ -390,8 +394,20 @@ void PairSPHDPContact::setup()
 
 double PairSPHDPContact::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair style sph/dp-contact: pair_coeff for types {} {} is not set", i, j);
+  if (setflag[i][j] == 0) {
+    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
+      unset_pair(FLERR, error, "sph/dp-contact", i, j);
+    did_mix = true;
+    // particles of two spacings: d0 = (R_i + R_j)/2 is the mean of d0_ii = R_i and d0_jj = R_j
+    auto mean = [&](double **a) {
+      return 0.5 * (a[i][i] + a[j][j]);
+    };
+    kn[i][j] = mean(kn);
+    ks[i][j] = mean(ks);
+    mu[i][j] = mean(mu);
+    d0[i][j] = mean(d0);
+    zeta[i][j] = mean(zeta);
+  }
   kn[j][i] = kn[i][j];
   ks[j][i] = ks[i][j];
   mu[j][i] = mu[i][j];
@@ -416,7 +432,7 @@ void PairSPHDPContact::read_restart_settings(FILE *fp)
 void PairSPHDPContact::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  write_pair_values(fp, atom->ntypes, setflag, {kn, ks, mu, d0, zeta});
+  write_pair_values(fp, atom->ntypes, setflag, {kn, ks, mu, d0, zeta}, mix_flag == ARITHMETIC);
 }
 
 void PairSPHDPContact::read_restart(FILE *fp)

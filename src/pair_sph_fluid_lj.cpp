@@ -259,7 +259,7 @@ void PairSPHFluidLJ::find_uniform()
   int same = t0 > 0;
   for (int i = 1; i <= n && same; i++)
     for (int j = i; j <= n && same; j++) {
-      if (!setflag[i][j]) continue;
+      if (!setflag[i][j] && !mixable(setflag, mix_flag == ARITHMETIC, i, j)) continue;
       double **tab[] = {cutsq, ihsq, gfac, eta2, avc, avb, musum, dfac, wfac, chi, r0sq};
       for (auto t : tab)
         if (t[i][j] != t[t0][t0]) same = 0;
@@ -941,10 +941,12 @@ void PairSPHFluidLJ::init_style()
   double dtmax = 0.0, tc = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j]) {
-        const double dt = water_timestep(h[i][j], MAX(c0[i], c0[j]));
+      if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
+        // a mixed pair (init_one, after this) takes the mean h of its two types
+        const double hij = setflag[i][j] ? h[i][j] : 0.5 * (h[i][i] + h[j][j]);
+        const double dt = water_timestep(hij, MAX(c0[i], c0[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
-        const double t = h[i][j] / MAX(c0[i], c0[j]);
+        const double t = hij / MAX(c0[i], c0[j]);
         if (tc == 0.0 || t < tc) tc = t;
       }
   dt_limit = {dtmax, tc,
@@ -1126,8 +1128,21 @@ double PairSPHFluidLJ::max_smoothing_length() const
 
 double PairSPHFluidLJ::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair style sph/fluid-lj: pair_coeff for types {} {} is not set", i, j);
+  if (setflag[i][j] == 0) {
+    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
+      unset_pair(FLERR, error, "sph/fluid-lj", i, j);
+    did_mix = true;
+    // particles of two spacings: means of the two types' values (a default stays the default)
+    auto mean = [&](double **a) {
+      return 0.5 * (a[i][i] + a[j][j]);
+    };
+    h[i][j] = mean(h);
+    alpha[i][j] = mean(alpha);
+    beta[i][j] = mean(beta);
+    chi_set[i][j] = (chi_set[i][i] < 0.0 || chi_set[j][j] < 0.0) ? -1.0 : mean(chi_set);
+    r0_set[i][j] = (r0_set[i][i] < 0.0 || r0_set[j][j] < 0.0) ? -1.0 : mean(r0_set);
+    cut[i][j] = SUPPORT * h[i][j];
+  }
   h[j][i] = h[i][j];
   alpha[j][i] = alpha[i][j];
   beta[j][i] = beta[i][j];
@@ -1196,7 +1211,7 @@ void PairSPHFluidLJ::write_restart(FILE *fp)
     double t[5] = {(double) typeset[i], rho0[i], c0[i], B[i], mu[i]};
     fwrite(t, sizeof(double), 5, fp);
   }
-  write_pair_values(fp, n, setflag, {h, alpha, beta, chi_set, r0_set});
+  write_pair_values(fp, n, setflag, {h, alpha, beta, chi_set, r0_set}, mix_flag == ARITHMETIC);
 }
 
 void PairSPHFluidLJ::read_restart(FILE *fp)

@@ -734,10 +734,14 @@ void PairSPHRockDamage::init_style()
   double dtmax = 0.0, tc = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j]) {
-        const double dt = rock_timestep(h[i][j], dp[i][j], MAX(cp[i], cp[j]));
+      if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
+        // a mixed pair (init_one, after this) takes the mean h and dp of its two types
+        const bool set = setflag[i][j];
+        const double hij = set ? h[i][j] : 0.5 * (h[i][i] + h[j][j]);
+        const double dij = set ? dp[i][j] : 0.5 * (dp[i][i] + dp[j][j]);
+        const double dt = rock_timestep(hij, dij, MAX(cp[i], cp[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
-        const double t = h[i][j] / MAX(cp[i], cp[j]);
+        const double t = hij / MAX(cp[i], cp[j]);
         if (tc == 0.0 || t < tc) tc = t;
       }
   dt_limit = {dtmax, tc,
@@ -803,8 +807,17 @@ double PairSPHRockDamage::max_smoothing_length() const
 
 double PairSPHRockDamage::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0)
-    error->all(FLERR, "Pair style sph/rock-damage: pair_coeff for types {} {} is not set", i, j);
+  if (setflag[i][j] == 0) {
+    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
+      unset_pair(FLERR, error, "sph/rock-damage", i, j);
+    did_mix = true;
+    // particles of two spacings: the mean smoothing length and spacing of the two types
+    h[i][j] = 0.5 * (h[i][i] + h[j][j]);
+    dp[i][j] = 0.5 * (dp[i][i] + dp[j][j]);
+    beta1[i][j] = 0.5 * (beta1[i][i] + beta1[j][j]);
+    beta2[i][j] = 0.5 * (beta2[i][i] + beta2[j][j]);
+    cut[i][j] = SUPPORT * h[i][j];
+  }
   h[j][i] = h[i][j];
   beta1[j][i] = beta1[i][j];
   beta2[j][i] = beta2[i][j];
@@ -862,7 +875,7 @@ void PairSPHRockDamage::write_restart(FILE *fp)
     double t[3] = {rho0[i], E[i], nu[i]};
     fwrite(t, sizeof(double), 3, fp);
   }
-  write_pair_values(fp, n, setflag, {h, beta1, beta2, dp});
+  write_pair_values(fp, n, setflag, {h, beta1, beta2, dp}, mix_flag == ARITHMETIC);
 }
 
 void PairSPHRockDamage::read_restart(FILE *fp)

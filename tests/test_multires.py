@@ -1,0 +1,151 @@
+"""Particles of two spacings in one run (issue 16, multi-resolution): each band is its own type
+with its own h and mass; the type pairs across bands are mixed from each band's pair_coeff with
+`pair_modify mix arithmetic` (the mean h, dp, d0, ...), so every pair force stays antisymmetric.
+
+- Momentum: a block of two bands (spacing 1 cm and 2 cm) with a non-uniform velocity field and
+  nothing outside it keeps its total momentum to round-off, for the rock, the water and DPs in
+  contact (conservation law; tolerance 1e-12 of the momentum scale sum m |v|).
+- Without `pair_modify mix arithmetic` a missing cross pair is still an error naming how to mix.
+- The water column across two bands (hydrostatic_bands.in) against exact compressible
+  hydrostatics: the target of the issue is 1% at both probes; the bottom probe meets it, the mid
+  probe 0.1 m below the interface does not (strict xfail with the measurement; cause in
+  docs/validation.md#multi-resolution).
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from conftest import BENCH, ROOT, assert_lammps_error, error_box, run_lmp
+
+STATE = f"include {ROOT / 'lammps-inputs' / 'cdsph_state.inc'}\n"
+
+
+def two_bands(phase, rho, pair, steps=300):
+    """A 0.2 x 0.1 m block, 1 cm spacing for x < 0.1 (type 1), 2 cm beyond (type 2), phase
+    ``phase``, with a smooth non-uniform velocity field; prints the total momentum."""
+    return f"""units si
+dimension 2
+atom_style sph
+atom_modify map array
+boundary f f p
+region box block -0.5 0.7 -0.5 0.6 -0.1 0.1
+create_box 2 box
+lattice sq 0.01 origin 0.5 0.5 0
+region fine block 0 0.1 0 0.1 INF INF units box
+create_atoms 1 region fine
+lattice sq 0.02 origin 0.5 0.5 0
+region coarse block 0.1 0.2 0 0.1 INF INF units box
+create_atoms 2 region coarse
+mass 1 {rho * 1e-4}
+mass 2 {rho * 4e-4}
+{STATE}set group all i_phase {phase}
+set group all sph/rho {rho}
+set group all d_rho0 {rho}
+set group all d_wfac 1.0
+variable vx atom 0.5*sin(31*x+17*y)
+variable vy atom 0.5*cos(23*x-13*y)
+velocity all set v_vx v_vy 0 units box
+{pair}
+pair_modify mix arithmetic
+neighbor 0.01 bin
+neigh_modify every 1 delay 0 check yes
+fix i all cdsph/integrate
+cdsph/timestep
+variable px atom mass*vx
+variable py atom mass*vy
+variable pm atom mass*sqrt(vx*vx+vy*vy)
+compute p all reduce sum v_px v_py v_pm
+thermo_style custom step c_p[1] c_p[2] c_p[3]
+thermo_modify format float %.17g
+thermo 50
+run {steps}
+"""
+
+
+def momentum(out):
+    rows = [ln.split() for ln in out.splitlines() if re.match(r"^\s*\d+\s+[-0-9.e+]+\s+", ln)]
+    a = np.array([[float(v) for v in r[:4]] for r in rows if len(r) >= 4])
+    assert len(a) >= 2, out[-2000:]
+    return a
+
+
+CASES = {
+    "rock": (1, 2500.0, "pair_style sph/rock-damage artstress 0.3 4\n"
+             "pair_coeff 1 1 2500 1e9 0.25 0.012 dp 0.01\n"
+             "pair_coeff 2 2 2500 1e9 0.25 0.024 dp 0.02"),
+    "water": (0, 1000.0, "pair_style sph/fluid-lj kernel wendland delta 0.1\n"
+              "pair_coeff 1 1 1000 20 0.02\npair_coeff 2 2 1000 20 0.04"),
+    "dp": (2, 2500.0, "pair_style sph/dp-contact\n"
+           "pair_coeff 1 1 1e7 1e7 0.5 0.01\npair_coeff 2 2 1e7 1e7 0.5 0.02"),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_two_bands_keep_momentum(tmp_path, case):
+    phase, rho, pair = CASES[case]
+    out = run_lmp(None, tmp_path, stdin=two_bands(phase, rho, pair), timeout=120).stdout
+    assert "Generated 1 of 1 mixed pair_coeff terms from arithmetic mixing rule" in out
+    a = momentum(out)
+    scale = a[0, 3]
+    drift = np.max(np.abs(a[:, 1:3] - a[0, 1:3])) / scale
+    assert drift < 1e-12, f"momentum drift {drift:.3g} of sum m|v| = {scale:.4g}"
+
+
+def test_cross_pair_without_mixing_names_the_remedy(tmp_path):
+    assert_lammps_error(
+        tmp_path, error_box(2) + STATE + "pair_style sph/rock-damage\n"
+        "pair_coeff 1 1 2500 1e9 0.25 0.012 dp 0.01\npair_coeff 2 2 2500 1e9 0.25 0.024 dp 0.02\n"
+        "create_atoms 1 single 0.5 0.5 0\nmass * 1\nrun 0",
+        "give 1 1 and 2 2 and 'pair_modify mix arithmetic' to mix it from them")
+
+
+def hydrostatic_bands(tmp_path):
+    run_lmp(BENCH / "hydrostatic_bands.in", tmp_path, vars={"out": tmp_path / "hb"}, timeout=300)
+    text = (tmp_path / "hb.dat").read_text()
+    ref = re.search(r"p_bottom = ([0-9.]+) Pa .* p_mid = ([0-9.]+) Pa", text)
+    rows = np.loadtxt(tmp_path / "hb.dat", comments="#")
+    last = rows[rows[:, 0] >= 0.75 * rows[-1, 0]]    # the last quarter (undamped half)
+    return (last[:, 1].mean() / float(ref.group(1)) - 1, last[:, 2].mean() / float(ref.group(2)) - 1)
+
+
+@pytest.fixture(scope="module")
+def bands(tmp_path_factory):
+    return hydrostatic_bands(tmp_path_factory.mktemp("hb"))
+
+
+def test_water_column_across_bands_bottom(bands):
+    """Mean over the last quarter; measured 2026-12-15: +0.34% (uniform 1/30 m: +0.14%)."""
+    assert abs(bands[0]) < 0.01, f"bottom probe {bands[0]:+.2%} of exact hydrostatics"
+
+
+@pytest.mark.xfail(strict=True, reason="measured -2.64% (mean of the last quarter) at the mid probe 0.1 m below the band "
+                   "interface (target 1%): the SPH pressure sum is not zero-order consistent at "
+                   "the 2:1 spacing jump (docs/validation.md#multi-resolution)")
+def test_water_column_across_bands_mid(bands):
+    assert abs(bands[1]) < 0.01, f"mid probe {bands[1]:+.2%} of exact hydrostatics"
+
+
+def test_mixed_pairs_survive_a_restart(tmp_path):
+    """A rock run of two bands split by write_restart / read_restart: the restart file holds the
+    mixed pair (written as set) and the continuation equals the same two runs in one process bit
+    for bit (positions and velocities)."""
+    phase, rho, pair = CASES["rock"]
+    base = two_bands(phase, rho, pair).rsplit("run ", 1)[0]
+    dump = "write_dump all custom {} id x y vx vy modify sort id format float %.17g\n"
+    one = base + "run 150\nrun 150\n" + dump.format(tmp_path / "one.dump")
+    run_lmp(None, tmp_path / "one", stdin=one, timeout=120)
+    first = base + f"run 150\nwrite_restart {tmp_path / 'mid.restart'}\n"
+    run_lmp(None, tmp_path / "first", stdin=first, timeout=120)
+    second = (f"read_restart {tmp_path / 'mid.restart'}\n" + STATE +
+              "neighbor 0.01 bin\nneigh_modify every 1 delay 0 check yes\n"
+              "fix i all cdsph/integrate\ncdsph/timestep\nrun 150\n" +
+              dump.format(tmp_path / "two.dump"))
+    out = run_lmp(None, tmp_path / "second", stdin=second, timeout=120).stdout
+    assert "mixed pair_coeff" not in out or "Generated 0 of 1 mixed" in out    # stored as set
+    a = np.loadtxt(tmp_path / "one.dump", skiprows=9)
+    b = np.loadtxt(tmp_path / "two.dump", skiprows=9)
+    assert a.shape == b.shape and np.array_equal(a, b), np.abs(a - b).max()
