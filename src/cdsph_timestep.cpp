@@ -20,6 +20,7 @@
 #include "cdsph_timestep.h"
 
 #include "cdsph_interface.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
@@ -34,6 +35,7 @@ using namespace CDSPH;
 
 void CDSPHTimestep::command(int narg, char **arg)
 {
+  require_si(FLERR, error, update->unit_style, "cdsph/timestep");
   double safety = 1.0, courant = 0.0;
   int iarg = 0;
   while (iarg < narg) {

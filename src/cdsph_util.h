@@ -29,6 +29,15 @@ namespace CDSPH {
     double x, y, z;
   };
 
+  // the package's constants, inputs and checks are SI (kg, m, s, Pa): refuse any other units
+  // style (called from each style's init, init_style or command with update->unit_style)
+  inline void require_si(const char *file, int line, Error *error, const char *units,
+                         const std::string &who)
+  {
+    if (std::string(units) != "si")
+      error->all(file, line, "{} requires units si, got {}", who, units);
+  }
+
   // index of an optional per-atom custom vector (ncols 0) or array (ncols > 0) of fix
   // property/atom, or -1 when it is missing, of another kind or size, or (need_ghost) not on ghosts
   // utils::bounds on a type string checked first: LAMMPS' parser reads "1-2" as 1 and "*1*" as

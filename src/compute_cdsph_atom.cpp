@@ -129,6 +129,7 @@ ComputeCDSPHAtom::~ComputeCDSPHAtom()
 
 void ComputeCDSPHAtom::init()
 {
+  require_si(FLERR, error, update->unit_style, "Compute cdsph/atom");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Compute cdsph/atom", 0);
   crack_index = find_custom_optional(atom, "crack", 1, 0, 0);
   dmg_index = find_custom_optional(atom, "dmg", 0, 0, 0);

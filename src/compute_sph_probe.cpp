@@ -73,6 +73,7 @@ ComputeSPHProbe::~ComputeSPHProbe()
 
 void ComputeSPHProbe::init()
 {
+  require_si(FLERR, error, update->unit_style, "Compute sph/probe");
   const bigint n = group->count(igroup);    // collective: every rank
   if (comm->me != 0) return;
   const int dim = domain->dimension;

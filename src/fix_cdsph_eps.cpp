@@ -294,6 +294,7 @@ int FixCDSPHEPS::setmask()
 
 void FixCDSPHEPS::init()
 {
+  require_si(FLERR, error, update->unit_style, "Fix cdsph/eps");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/eps", 1);
   crack_index = find_custom_optional(atom, "crack", 1, 0, 0);
   rho0_index = find_custom_optional(atom, "rho0", 0, 0, 0);

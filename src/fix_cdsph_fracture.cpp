@@ -275,6 +275,7 @@ int FixCDSPHFracture::setmask()
 
 void FixCDSPHFracture::init()
 {
+  require_si(FLERR, error, update->unit_style, "Fix cdsph/fracture");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/fracture", 1);
   crack_index = find_custom_or_die(atom, error, "crack", 1, "Fix cdsph/fracture", 1);
   wfac_index = find_custom_or_die(atom, error, "wfac", 0, "Fix cdsph/fracture", 0);

@@ -90,6 +90,7 @@ int FixCDSPHIntegrate::setmask()
 
 void FixCDSPHIntegrate::init()
 {
+  require_si(FLERR, error, update->unit_style, "Fix cdsph/integrate");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/integrate", 0);

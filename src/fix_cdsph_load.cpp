@@ -24,6 +24,7 @@
 #include "fix_cdsph_load.h"
 
 #include "atom.h"
+#include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -166,6 +167,7 @@ int FixCDSPHLoad::setmask()
 
 void FixCDSPHLoad::init()
 {
+  CDSPH::require_si(FLERR, error, update->unit_style, "Fix cdsph/load");
   if (!atom->vest_flag) error->all(FLERR, "Fix cdsph/load requires atom_style sph");
   if (domain->dimension == 2 && dir == 2)
     error->all(FLERR, "Fix cdsph/load {}: normal z in a 2D run: expected x or y", id);

@@ -306,6 +306,7 @@ void PairSPHDPContact::coeff(int narg, char **arg)
 
 void PairSPHDPContact::init_style()
 {
+  require_si(FLERR, error, update->unit_style, "Pair style sph/dp-contact");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/dp-contact", 1);
   if (!atom->vest_flag)
     error->all(FLERR, "Pair style sph/dp-contact requires atom_style sph (per-atom vest)");

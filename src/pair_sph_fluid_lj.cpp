@@ -885,6 +885,7 @@ void PairSPHFluidLJ::coeff(int narg, char **arg)
 
 void PairSPHFluidLJ::init_style()
 {
+  require_si(FLERR, error, update->unit_style, "Pair style sph/fluid-lj");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
   // rock's own reference density for its volume in the coupling terms (optional; needs ghosts)
   rho0_index = find_custom_optional(atom, "rho0", 0, 0, 1);

@@ -703,6 +703,7 @@ void PairSPHRockDamage::coeff(int narg, char **arg)
 
 void PairSPHRockDamage::init_style()
 {
+  require_si(FLERR, error, update->unit_style, "Pair style sph/rock-damage");
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/rock-damage", 1);
   int flag, cols, ghost;
   s_index = atom->find_custom_ghost("S", flag, cols, ghost);
