@@ -22,8 +22,26 @@ from pathlib import Path
 
 from . import io
 
-ROOT = Path(__file__).resolve().parents[2]
-INPUTS = ROOT / "lammps-inputs"
+ROOT = Path(__file__).resolve().parents[2]    # the checkout, when cdsph is installed editable
+
+
+def inputs_dir() -> Path:
+    """The decks' folder (``lammps-inputs``: ``benchmarks/``, ``qys/``, ``examples/``):
+    $CDSPH_INPUTS when set, else the checkout's ``lammps-inputs`` (an editable install,
+    ``pip install -e python/``), else ``<sys.prefix>/share/cdsph/lammps-inputs`` (where
+    ``cmake --install build --prefix <prefix>`` puts them, e.g. into the venv), else the checkout's
+    path (missing: what runs a deck says so)."""
+    env = os.environ.get("CDSPH_INPUTS")
+    if env:
+        return Path(env).expanduser().resolve()
+    for cand in (ROOT / "lammps-inputs", Path(sys.prefix) / "share" / "cdsph" / "lammps-inputs"):
+        if cand.is_dir():
+            return cand
+    return ROOT / "lammps-inputs"
+
+
+# read once, at import: set CDSPH_INPUTS before importing cdsph
+INPUTS = inputs_dir()
 BENCH = INPUTS / "benchmarks"
 QYS = INPUTS / "qys"
 

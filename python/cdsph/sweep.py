@@ -95,6 +95,10 @@ def main(args: argparse.Namespace, prog: str = "cdsph") -> int:
     if bad:
         raise SystemExit(f"QYS sweep: {bad[0]!r} is not a QYS scenario name: expected "
                          "qys_<roof|bottom|left|right>_<0|30|45|60|90>, without a folder or suffix")
+    missing = [n for n in names if not (DECKS / f"{n}.in").is_file()]
+    if missing:
+        raise SystemExit(f"QYS sweep: no deck {DECKS / (missing[0] + '.in')}: set CDSPH_INPUTS to "
+                         "the lammps-inputs folder (it holds qys/)")
     from mpi4py import MPI
 
     from .report import qys_report
