@@ -67,6 +67,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_subdirectory("${CDSPH_LAMMPS_DIR}/cmake" lammps)
+include(GNUInstallDirs)
 
 # our styles, compiled into liblammps and lmp
 file(GLOB CDSPH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/[^.]*.cpp")
@@ -76,6 +77,24 @@ target_sources(lammps PRIVATE ${CDSPH_SOURCES})
 target_include_directories(lammps PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 RegisterStyles("${CMAKE_CURRENT_SOURCE_DIR}/src")
 GenerateStyleHeaders("${CMAKE_BINARY_DIR}/lammps/styles")
+
+# 'lmp -h' (and the library's installed_packages) list CDSPH beside LAMMPS's packages: LAMMPS's
+# cmake wrote lmpinstalledpkgs.h from its own package list; write it again the same way (sorted,
+# copy_if_different) with CDSPH added
+set(_pkgheader "${CMAKE_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h")
+file(STRINGS "${_pkgheader}" _pkgs REGEX "^  \"")
+string(REGEX REPLACE "[ \",]" "" _pkgs "${_pkgs}")
+list(APPEND _pkgs CDSPH)
+list(REMOVE_DUPLICATES _pkgs)
+list(SORT _pkgs)
+set(_temp "#ifndef LMP_INSTALLED_PKGS_H\n#define LMP_INSTALLED_PKGS_H\n")
+set(_temp "${_temp}const char * LAMMPS_NS::LAMMPS::installed_packages[] =  {\n")
+foreach(_pkg ${_pkgs})
+  set(_temp "${_temp}  \"${_pkg}\",\n")
+endforeach()
+set(_temp "${_temp}  NULL\n};\n#endif\n\n")
+file(WRITE "${_pkgheader}.cdsph.tmp" "${_temp}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_pkgheader}.cdsph.tmp" "${_pkgheader}")
 
 # put lmp and liblammps at the top of the build folder (build/lmp)
 set_target_properties(lmp lammps PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
@@ -90,7 +109,15 @@ if(CDSPH_BUILD_PLUGIN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/cdsph_plugin.c
   target_link_libraries(cdsphplugin PRIVATE MPI::MPI_CXX)
   set_target_properties(cdsphplugin PROPERTIES PREFIX "" SUFFIX ".so" LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
   add_dependencies(cdsphplugin lammps)
+  # a folder for LAMMPS_PLUGIN_PATH (LAMMPS loads every *plugin.so there at start-up)
+  install(TARGETS cdsphplugin LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/lammps/plugins"
+          COMPONENT cdsph)
 endif()
+# the decks with their READMEs and reference logs, for the cdsph Python package of a non-editable
+# install (CDSPH_INPUTS=<prefix>/share/cdsph/lammps-inputs). 'cmake --install build' installs
+# LAMMPS (lmp, liblammps, headers, potentials) and these; '--component cdsph' only these two.
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/lammps-inputs" DESTINATION "${CMAKE_INSTALL_DATADIR}/cdsph"
+        COMPONENT cdsph FILES_MATCHING PATTERN "*.in" PATTERN "*.inc" PATTERN "README.md" PATTERN "log.*")
 
 # unit tests of the sub-models (src/cdsph_*.h) with GoogleTest, as LAMMPS' unittest/ does:
 # build/cdsph_unit, run by tests/test_submodels.py
