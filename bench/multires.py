@@ -11,9 +11,9 @@ the last quarter of <out>.dat) with their deviation from the uniform run and fro
 Kirsch reference, and the odd-even amplitude of the final pressure field: the RMS over intact
 particles more than 3 m from the opening and from the faces of p_i minus the median pressure of
 its four nearest neighbours, relative to the mean pressure (a smooth field gives a small value;
-a checkerboard mode a large one), and the far-field pressure (mean over intact particles with
-r > 20 m, 10 m off the faces: what the servo-loaded faces deliver to the interior). Measures;
-asserts nothing.
+a checkerboard mode a large one), and the ring pressure: the mean pressure of the intact
+particles in the full rings r = 8 ... 33 m, which Kirsch's field gives as (1 + nu)(sv + sh)/3 =
+6.25 MPa (what the servo-loaded faces deliver to the interior). Measures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -56,10 +56,11 @@ def odd_even(frame: dict, centre=35.0, a=5.0, size=70.0) -> float:
     return float(np.sqrt(np.mean(resid ** 2)) / np.mean(p[inner]))
 
 
-def far_field(frame: dict, centre=35.0, size=70.0) -> float:
-    x, y = frame["x"], frame["y"]
-    sel = (frame["i_phase"] == 1) & (np.hypot(x - centre, y - centre) > 20) & (x > 10) & \
-        (x < size - 10) & (y > 10) & (y < size - 10)
+def far_field(frame: dict, centre=35.0) -> float:
+    """Mean pressure of the intact particles in the full rings r = 8 ... 33 m around the opening:
+    Kirsch's field gives (1 + nu)(sv + sh)/3 on every ring (the cos 2 theta terms average out)."""
+    r = np.hypot(frame["x"] - centre, frame["y"] - centre)
+    sel = (frame["i_phase"] == 1) & (r > 8) & (r < 33)
     return float(frame["pressure"][sel].mean())
 
 
@@ -101,18 +102,18 @@ def main() -> int:
           f"dx {a.dx} m with a {a.dx_fine} m window")
     print(f"{'':10s} {'particles':>9s} {'loop (s)':>9s} {'B/particle':>10s} {'crown (MPa)':>12s} "
           f"{'wall (MPa)':>11s} {'u_crown (mm)':>12s} {'u_wall (mm)':>11s} {'odd-even':>9s} "
-          f"{'far p (MPa)':>11s}")
+          f"{'ring p (MPa)':>12s}")
     for name, r in (("uniform", uni), ("two bands", two)):
         print(f"{name:10s} {r['atoms']:9d} {r['loop']:9.2f} {r['bytes']:10.0f} "
               f"{r['crown'] / 1e6:12.4f} {r['wall'] / 1e6:11.4f} {r['u_crown'] * 1e3:12.3f} "
-              f"{r['u_wall'] * 1e3:11.3f} {r['odd_even']:9.4f} {r['far'] / 1e6:11.4f}")
+              f"{r['u_wall'] * 1e3:11.3f} {r['odd_even']:9.4f} {r['far'] / 1e6:12.4f}")
     for key in ("crown", "wall", "u_crown", "u_wall", "far"):
         print(f"two bands - uniform, {key}: {two[key] / uni[key] - 1:+.2%}")
     for r, name in ((uni, "uniform"), (two, "two bands")):
         print(f"{name} against Kirsch: crown {r['crown'] / r['ref'][0] - 1:+.1%}, "
-              f"wall {r['wall'] / r['ref'][1] - 1:+.1%}")
+              f"wall {r['wall'] / r['ref'][1] - 1:+.1%}, ring pressure {r['far'] / 6.25e6 - 1:+.1%}")
     for key in ("crown", "wall"):
-        print(f"two bands - uniform, {key} / far-field pressure: "
+        print(f"two bands - uniform, {key} / ring pressure: "
               f"{(two[key] / two['far']) / (uni[key] / uni['far']) - 1:+.2%}")
     print(f"particles {two['atoms'] / uni['atoms']:.3f}, loop time {two['loop'] / uni['loop']:.3f} "
           f"of the uniform run")
