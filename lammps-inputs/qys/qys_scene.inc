@@ -169,7 +169,7 @@ pair_coeff      2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 d
 pair_coeff      * * sph/dp-contact ${kn1} ${kn1} ${mu1} ${dx}
 pair_coeff      * 2 sph/dp-contact ${kn2} ${kn2} ${mu2} ${dx}
 pair_coeff      * 3 sph/dp-contact 0 0 0 ${dx}          # water is not a contact partner
-pair_coeff      * * sph/fluid-lj 1000.0 ${c0w} ${hw} r0 ${dx}
+pair_coeff      * 3 sph/fluid-lj 1000.0 ${c0w} ${hw} r0 ${dx}    # pairs with water only: the rock pairs keep the rock's cutoff
 fix             integrate all cdsph/integrate
 fix             grav all gravity 9.81 vector 0 -1 0
 fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
