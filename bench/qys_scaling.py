@@ -3,11 +3,13 @@
 and 1 against 2 ranks.
 
     .venv/bin/python bench/qys_scaling.py [--deck qys_roof_45] [--dx 2.0 1.0 0.6 0.45] [--steps 400]
-                                          [--np 1 2] [--repeat 2]
+                                          [--np 1 2] [--repeat 2] [--phase excavation|insitu]
 
 Each run does a short in-situ phase (t_balance = 20 steps) and then --steps excavation steps
 (strengths on, tunnel excavated, cracking under way); the excavation run's Loop time gives the
-particle-steps per second (best of --repeat). Prints, per dx and rank count: particles, steps,
+particle-steps per second (best of --repeat). --phase insitu times --steps steps of the in-situ
+phase instead (strengths off, no cracks: the cost of the step itself, without the cracking that
+grows with the resolution). Prints, per dx and rank count: particles, steps,
 loop time, particle-steps/s, the memory LAMMPS reports per rank (bytes per particle), then the
 slope of log(cost per step) against log(N) (1 = linear), the memory per particle (slope of the
 reported total against N, without the fixed part) and the 2-rank speed-up at each dx.
@@ -32,16 +34,19 @@ CP = physics.p_wave_speed(12.0e9, 0.25, 2500.0)    # qys_scene.inc's matrix: 240
 _MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
 
 
-def run(deck: str, dx: float, steps: int, np_: int, work: Path) -> dict:
-    """One run of ``deck`` (build/lmp, or $CDSPH_LMP: another build)."""
+def run(deck: str, dx: float, steps: int, np_: int, work: Path, insitu: bool = False) -> dict:
+    """One run of ``deck`` (build/lmp, or $CDSPH_LMP: another build); ``insitu``: time the
+    in-situ phase (strengths off, no cracks) instead of the excavation."""
     dt = 0.25 * 1.2 * dx / CP              # the deck's time step (matrix Courant limit)
     log = work / f"log.{dx}.{np_}"
-    launch.run(f"{deck}.in", launch.QYS, {"dx": dx, "t_balance": 20.5 * dt, "t_end": steps * dt,
+    balance, end = ((steps + 0.5) * dt, 0.5 * dt) if insitu else (20.5 * dt, steps * dt)
+    launch.run(f"{deck}.in", launch.QYS, {"dx": dx, "t_balance": balance, "t_end": end,
                                           "out": work / "o", "t_dump": 2 * steps * dt},
                log=log, np_=np_).check()
     lg = io.read_log(log)
     mem = [float(m) for m in _MEM.findall(log.read_text())]
-    n, s, t = lg.atoms[-1], lg.steps[-1], lg.loop_times[-1]
+    k = 0 if insitu else -1
+    n, s, t = lg.atoms[k], lg.steps[k], lg.loop_times[k]
     return {"atoms": n, "steps": s, "loop": t, "rate": n * s / t,
             "bytes": mem[-1] * 2 ** 20 * np_ / n if mem else float("nan")}
 
@@ -53,6 +58,9 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=400)
     ap.add_argument("--np", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--phase", choices=("excavation", "insitu"), default="excavation",
+                    help="which run of the deck to time: the excavation (cracking under way) or "
+                    "the in-situ phase (strengths off)")
     a = ap.parse_args()
     res: dict = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -60,7 +68,7 @@ def main() -> int:
             for n in a.np:
                 best = None
                 for _ in range(a.repeat):
-                    r = run(a.deck, dx, a.steps, n, Path(tmp))
+                    r = run(a.deck, dx, a.steps, n, Path(tmp), a.phase == "insitu")
                     best = r if best is None or r["rate"] > best["rate"] else best
                 res[dx, n] = best
                 print(f"{a.deck} dx {dx} m, {n} rank(s): {best['atoms']} particles, "
