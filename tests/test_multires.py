@@ -6,6 +6,8 @@ with its own h and mass; the type pairs across bands are mixed from each band's 
   nothing outside it keeps its total momentum to round-off, for the rock, the water and DPs in
   contact (conservation law; tolerance 1e-12 of the momentum scale sum m |v|).
 - Without `pair_modify mix arithmetic` a missing cross pair is still an error naming how to mix.
+- The oscillating plate with its free half at twice the spacing keeps the uniform plate's period
+  within 1% (the issue's target).
 - The water column across two bands (hydrostatic_bands.in) against exact compressible
   hydrostatics: the target of the issue is 1% at both probes; the bottom probe meets it, the mid
   probe 0.1 m below the interface does not (strict xfail with the measurement; cause in
@@ -19,6 +21,7 @@ import re
 import numpy as np
 import pytest
 
+from cdsph import io, rock
 from conftest import BENCH, ROOT, assert_lammps_error, error_box, run_lmp
 
 STATE = f"include {ROOT / 'lammps-inputs' / 'cdsph_state.inc'}\n"
@@ -149,3 +152,18 @@ def test_mixed_pairs_survive_a_restart(tmp_path):
     a = np.loadtxt(tmp_path / "one.dump", skiprows=9)
     b = np.loadtxt(tmp_path / "two.dump", skiprows=9)
     assert a.shape == b.shape and np.array_equal(a, b), np.abs(a - b).max()
+
+
+def test_plate_across_two_bands_keeps_its_period(tmp_path):
+    """oscillating_plate.in at dx 2 mm (H/10) against the same plate with its free half
+    (x > L/2) at 4 mm (H/5): the issue's target, the period within 1% of the uniform plate's.
+    Measured 2026-12-15: 0.27026 s against 0.26870 s, +0.58%, with half the particles past L/2."""
+    periods = []
+    for name, extra in (("uniform", {}), ("bands", {"dx_coarse": 0.004})):
+        run_lmp(BENCH / "oscillating_plate.in", tmp_path / name,
+                {"out": tmp_path / name / "p", "dx": 0.002, "t_dump": 0, **extra}, timeout=300)
+        tab = io.read_dat(tmp_path / name / "p.dat")
+        o = rock.oscillation(tab["time"], tab["tip_y"])
+        assert o.nperiods >= 1.0
+        periods.append(o.period)
+    assert abs(periods[1] / periods[0] - 1) < 0.01, periods
