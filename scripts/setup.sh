@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Set up CDSPH for LAMMPS on a Debian machine: system packages, LAMMPS 4Feb2025 source
 # (Debian's source archive, sha256-checked), build/lmp with this package's styles compiled in,
-# and .venv with numpy, MDAnalysis, meshio, mpi4py (built against Open MPI), matplotlib, pytest, the
-# LAMMPS Python module bound to build/liblammps.so and this project's package cdsph.
+# and .venv with numpy, scipy, matplotlib, MDAnalysis, tqdm, meshio, mpi4py (built against Open
+# MPI), pytest, the LAMMPS Python module bound to build/liblammps.so and this project's package
+# cdsph.
 #
 #   bash scripts/setup.sh                 # everything; a second run with nothing changed takes seconds
 #   LAMMPS_SOURCE_DIR=/path bash scripts/setup.sh   # use your own LAMMPS 4Feb2025 checkout
