@@ -16,6 +16,7 @@
 #include "utils.h"
 
 #include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <mpi.h>
 #include <string>
@@ -110,6 +111,48 @@ namespace CDSPH {
     return arithmetic && !setflag[i][j] && setflag[i][i] && setflag[j][j];
   }
 
+  // setflag of a pair given as "pair_coeff I J mix" (the way to mix under pair hybrid/overlay,
+  // which maps a sub-style to a type pair only through a pair_coeff of that sub-style)
+  constexpr int MIX_REQUESTED = 2;
+
+  // whether init_one mixes the pair (i, j) from (i, i) and (j, j)
+  inline bool mixed_pair(int **setflag, bool arithmetic, int i, int j)
+  {
+    return setflag[i][j] == MIX_REQUESTED || mixable(setflag, arithmetic, i, j);
+  }
+
+  // "pair_coeff I J mix": marks the pairs of two different types in the ranges for mixing (the
+  // diagonal keeps its own); false when the arguments are something else. I I and J J are
+  // checked in init_one.
+  inline bool coeff_mix(int narg, char **arg, int ilo, int ihi, int jlo, int jhi, int **setflag,
+                        Error *error, const std::string &style)
+  {
+    if (narg < 3 || strcmp(arg[2], "mix") != 0) return false;
+    if (narg > 3)
+      error->all(FLERR, "Pair coeff {}: 'mix' takes no values, got '{}'", style, arg[3]);
+    int count = 0;
+    for (int i = ilo; i <= ihi; i++)
+      for (int j = MAX(jlo, i + 1); j <= jhi; j++) {    // a type keeps its own coefficients
+        setflag[i][j] = MIX_REQUESTED;
+        count++;
+      }
+    if (count == 0)
+      error->all(FLERR, "Pair coeff {} {} {} mix: no pair of two different types", style, arg[0],
+                 arg[1]);
+    return true;
+  }
+
+  // the error of a pair to mix whose I I or J J has no coefficients of its own
+  inline void check_mix_sources(const char *file, int line, Error *error, const std::string &style,
+                                int **setflag, int i, int j)
+  {
+    if (setflag[i][i] != 1 || setflag[j][j] != 1)
+      error->all(file, line,
+                 "Pair style {}: types {} {} are mixed from {} {} and {} {}: give both their "
+                 "own pair_coeff",
+                 style, i, j, i, i, j, j);
+  }
+
   // the error of a type pair that is neither set nor mixable
   inline void unset_pair(const char *file, int line, Error *error, const std::string &style, int i,
                          int j)
@@ -128,7 +171,8 @@ namespace CDSPH {
     std::vector<double> buf;
     for (int i = 1; i <= n; i++)
       for (int j = i; j <= n; j++) {
-        const int set = (setflag[i][j] || mixable(setflag, arithmetic, i, j)) ? 1 : 0;
+        const int set = setflag[i][j] ? setflag[i][j]
+                                      : (mixable(setflag, arithmetic, i, j) ? 1 : 0);
         fwrite(&set, sizeof(int), 1, fp);
         if (!set) continue;
         buf.clear();

@@ -246,12 +246,15 @@ void PairSPHDPContact::settings(int narg, char **arg)
 
 void PairSPHDPContact::coeff(int narg, char **arg)
 {
-  if (narg < 6)
+  if (narg < 3)
     utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact (I J kn ks mu d0)", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   type_bounds(FLERR, arg[0], atom->ntypes, ilo, ihi, error, "Pair coeff sph/dp-contact");
   type_bounds(FLERR, arg[1], atom->ntypes, jlo, jhi, error, "Pair coeff sph/dp-contact");
+  if (coeff_mix(narg, arg, ilo, ihi, jlo, jhi, setflag, error, "sph/dp-contact")) return;
+  if (narg < 6)
+    utils::missing_cmd_args(FLERR, "pair_coeff sph/dp-contact (I J kn ks mu d0)", error);
   const double kn_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double ks_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
@@ -343,7 +346,7 @@ void PairSPHDPContact::init_style()
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       // a mixed pair (init_one, after this) takes the mean stiffness of its two types
-      const bool mix = mixable(setflag, mix_flag == ARITHMETIC, i, j);
+      const bool mix = mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
       if (!setflag[i][j] && !mix) continue;
       const double kij = mix ? 0.5 * (kn[i][i] + kn[j][j]) : kn[i][j];
       if (kij <= 0.0) continue;
@@ -395,9 +398,11 @@ void PairSPHDPContact::setup()
 
 double PairSPHDPContact::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
-      unset_pair(FLERR, error, "sph/dp-contact", i, j);
+  did_mix = false;    // under pair hybrid nothing resets it between type pairs
+  if (setflag[i][j] == 0 && !mixed_pair(setflag, mix_flag == ARITHMETIC, i, j))
+    unset_pair(FLERR, error, "sph/dp-contact", i, j);
+  if (mixed_pair(setflag, mix_flag == ARITHMETIC, i, j)) {
+    check_mix_sources(FLERR, error, "sph/dp-contact", setflag, i, j);
     did_mix = true;
     // particles of two spacings: d0 = (R_i + R_j)/2 is the mean of d0_ii = R_i and d0_jj = R_j
     auto mean = [&](double **a) {

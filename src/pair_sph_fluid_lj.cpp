@@ -811,12 +811,14 @@ void PairSPHFluidLJ::set_type_property(int t, double rho0_one, double c0_one, do
 
 void PairSPHFluidLJ::coeff(int narg, char **arg)
 {
-  if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/fluid-lj (I J rho0 c0 h)", error);
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sph/fluid-lj (I J rho0 c0 h)", error);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
   type_bounds(FLERR, arg[0], atom->ntypes, ilo, ihi, error, "Pair coeff sph/fluid-lj");
   type_bounds(FLERR, arg[1], atom->ntypes, jlo, jhi, error, "Pair coeff sph/fluid-lj");
+  if (coeff_mix(narg, arg, ilo, ihi, jlo, jhi, setflag, error, "sph/fluid-lj")) return;
+  if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/fluid-lj (I J rho0 c0 h)", error);
 
   const double rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double c0_one = utils::numeric(FLERR, arg[3], false, lmp);
@@ -944,7 +946,8 @@ void PairSPHFluidLJ::init_style()
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
         // a mixed pair (init_one, after this) takes the mean h of its two types
-        const double hij = setflag[i][j] ? h[i][j] : 0.5 * (h[i][i] + h[j][j]);
+        const bool mix = mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
+        const double hij = mix ? 0.5 * (h[i][i] + h[j][j]) : h[i][j];
         const double dt = water_timestep(hij, MAX(c0[i], c0[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
         const double t = hij / MAX(c0[i], c0[j]);
@@ -1129,9 +1132,11 @@ double PairSPHFluidLJ::max_smoothing_length() const
 
 double PairSPHFluidLJ::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
-      unset_pair(FLERR, error, "sph/fluid-lj", i, j);
+  did_mix = false;    // under pair hybrid nothing resets it between type pairs
+  if (setflag[i][j] == 0 && !mixed_pair(setflag, mix_flag == ARITHMETIC, i, j))
+    unset_pair(FLERR, error, "sph/fluid-lj", i, j);
+  if (mixed_pair(setflag, mix_flag == ARITHMETIC, i, j)) {
+    check_mix_sources(FLERR, error, "sph/fluid-lj", setflag, i, j);
     did_mix = true;
     // particles of two spacings: means of the two types' values (a default stays the default)
     auto mean = [&](double **a) {

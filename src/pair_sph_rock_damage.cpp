@@ -622,12 +622,15 @@ void PairSPHRockDamage::settings(int narg, char **arg)
 
 void PairSPHRockDamage::coeff(int narg, char **arg)
 {
-  if (narg < 6)
+  if (narg < 3)
     utils::missing_cmd_args(FLERR, "pair_coeff sph/rock-damage (I J rho0 E nu h)", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   type_bounds(FLERR, arg[0], atom->ntypes, ilo, ihi, error, "Pair coeff sph/rock-damage");
   type_bounds(FLERR, arg[1], atom->ntypes, jlo, jhi, error, "Pair coeff sph/rock-damage");
+  if (coeff_mix(narg, arg, ilo, ihi, jlo, jhi, setflag, error, "sph/rock-damage")) return;
+  if (narg < 6)
+    utils::missing_cmd_args(FLERR, "pair_coeff sph/rock-damage (I J rho0 E nu h)", error);
   const double rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
   const double e_one = utils::numeric(FLERR, arg[3], false, lmp);
   const double nu_one = utils::numeric(FLERR, arg[4], false, lmp);
@@ -737,7 +740,7 @@ void PairSPHRockDamage::init_style()
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
         // a mixed pair (init_one, after this) takes the mean h and dp of its two types
-        const bool set = setflag[i][j];
+        const bool set = !mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
         const double hij = set ? h[i][j] : 0.5 * (h[i][i] + h[j][j]);
         const double dij = set ? dp[i][j] : 0.5 * (dp[i][i] + dp[j][j]);
         const double dt = rock_timestep(hij, dij, MAX(cp[i], cp[j]));
@@ -808,9 +811,11 @@ double PairSPHRockDamage::max_smoothing_length() const
 
 double PairSPHRockDamage::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    if (!mixable(setflag, mix_flag == ARITHMETIC, i, j))
-      unset_pair(FLERR, error, "sph/rock-damage", i, j);
+  did_mix = false;    // under pair hybrid nothing resets it between type pairs
+  if (setflag[i][j] == 0 && !mixed_pair(setflag, mix_flag == ARITHMETIC, i, j))
+    unset_pair(FLERR, error, "sph/rock-damage", i, j);
+  if (mixed_pair(setflag, mix_flag == ARITHMETIC, i, j)) {
+    check_mix_sources(FLERR, error, "sph/rock-damage", setflag, i, j);
     did_mix = true;
     // particles of two spacings: the mean smoothing length and spacing of the two types
     h[i][j] = 0.5 * (h[i][i] + h[j][j]);

@@ -167,3 +167,76 @@ def test_plate_across_two_bands_keeps_its_period(tmp_path):
         assert o.nperiods >= 1.0
         periods.append(o.period)
     assert abs(periods[1] / periods[0] - 1) < 0.01, periods
+
+
+HYBRID = ("pair_style hybrid/overlay sph/rock-damage artstress 0.3 4 sph/dp-contact\n"
+          "pair_coeff 1 1 sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
+          "pair_coeff 2 2 sph/rock-damage 2500 1e9 0.25 0.024 dp 0.02\n"
+          "pair_coeff 1 2 sph/rock-damage mix\n"
+          "pair_coeff 1 1 sph/dp-contact 1e7 1e7 0.5 0.01\n"
+          "pair_coeff 2 2 sph/dp-contact 1e7 1e7 0.5 0.02\n"
+          "pair_coeff 1 2 sph/dp-contact mix")
+
+
+def test_hybrid_bands_mixed_by_pair_coeff_keep_momentum(tmp_path):
+    """Under pair hybrid/overlay a sub-style acts on a type pair only through a pair_coeff of its
+    own, so the bands' cross pairs are given as 'pair_coeff 1 2 <style> mix' (the QYS windows do
+    this): rock with contact, half the particles DPs, momentum to round-off."""
+    deck = two_bands(1, 2500.0, HYBRID).replace(
+        "velocity all set", "set group all i_phase 2\nset type 1 i_phase 1\nvelocity all set")
+    out = run_lmp(None, tmp_path, stdin=deck, timeout=120).stdout
+    a = momentum(out)
+    assert np.max(np.abs(a[:, 1:3] - a[0, 1:3])) / a[0, 3] < 1e-12
+
+
+@pytest.mark.parametrize("coeffs,expected", [
+    ("pair_coeff 1 1 2500 1e9 0.25 0.012 dp 0.01\npair_coeff 1 2 mix 0.5",
+     "Pair coeff sph/rock-damage: 'mix' takes no values, got '0.5'"),
+    ("pair_coeff 1 1 2500 1e9 0.25 0.012 dp 0.01\npair_coeff 1 1 mix",
+     "Pair coeff sph/rock-damage 1 1 mix: no pair of two different types"),
+])
+def test_mix_keyword_errors(tmp_path, coeffs, expected):
+    assert_lammps_error(tmp_path, error_box(2) + STATE + "pair_style sph/rock-damage\n" + coeffs +
+                        "\ncreate_atoms 1 single 0.5 0.5 0\nmass * 1\nrun 0", expected)
+
+
+def test_mix_without_both_types_names_them(tmp_path):
+    """Under hybrid the other sub-style can give type 2 its only pair_coeff; the rock style's
+    mix of 1 2 then has no 2 2 to mix from."""
+    assert_lammps_error(
+        tmp_path, error_box(2) + STATE +
+        "pair_style hybrid/overlay sph/rock-damage sph/dp-contact\n"
+        "pair_coeff 1 1 sph/rock-damage 2500 1e9 0.25 0.012 dp 0.01\n"
+        "pair_coeff 1 2 sph/rock-damage mix\npair_coeff * * sph/dp-contact 1e7 1e7 0.5 0.01\n"
+        "create_atoms 1 single 0.5 0.5 0\nmass * 1\nrun 0",
+        "Pair style sph/rock-damage: types 1 2 are mixed from 1 1 and 2 2: give both their own "
+        "pair_coeff")
+
+
+def total_mass(dump, size=70.0):
+    """Mass and count of the particles inside the 70 x 70 m domain (the faces' rows, 3 dx thick,
+    lie outside it)."""
+    lines = dump.read_text().splitlines()
+    start = [k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS")][-1]
+    cols = lines[start].split()[2:]
+    data = np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
+    x, y = data[:, cols.index("x")], data[:, cols.index("y")]
+    inside = (x > 0) & (x < size) & (y > 0) & (y < size)
+    return data[inside, cols.index("mass")].sum(), int(inside.sum())
+
+
+def test_qys_windows_fill_the_domain(tmp_path):
+    """qys_roof_0 with two resolutions (dx 2 m, windows at 1 m) against the uniform 1 m scene:
+    the windows and the outside fill the same domain, so the mass inside it (rock, bedding, cave
+    water; the excavated tunnel removed) agrees within 1% (the staircase of the cave's disc and of
+    the tunnel's outline cut from two lattices), and the two-band scene holds fewer particles."""
+    qys = ROOT / "lammps-inputs" / "qys"
+    common = {"t_balance": 0.004, "t_end": 0.002, "t_dump": 0.002}
+    runs = {}
+    for name, v in (("uniform", {"dx": 1.0}), ("bands", {"dx": 2.0, "dx_fine": 1.0})):
+        out = run_lmp(qys / "qys_roof_0.in", tmp_path / name, cwd=qys, timeout=300,
+                      vars={**common, **v, "out": tmp_path / name / "q"}).stdout
+        runs[name] = total_mass(tmp_path / name / "q.dump")
+    (m_u, n_u), (m_b, n_b) = runs["uniform"], runs["bands"]
+    assert abs(m_b / m_u - 1) < 0.01, (m_b, m_u)
+    assert n_b < 0.8 * n_u, (n_b, n_u)

@@ -1,7 +1,12 @@
 # Common body of the 20 QYS karst-tunnel scenarios of the paper's Sec. 4 (Table 3, Figs. 7-16).
 # Each qys_<side>_<dip>.in sets `side` (roof, bottom, left, right) and `dip` (deg) and includes this.
 #   mpirun -np N lmp -in qys_bottom_60.in [-var dx 1.0] [-var t_end 2.0] [-var out qys_bottom_60]
-#        [-var t_dump 0.25] [-var seed 20151]
+#        [-var t_dump 0.25] [-var seed 20151] [-var dx_fine D [-var margin 12]]
+# Two resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/2 <= D < dx) puts particles of
+# spacing D in two square windows, around the tunnel and around the cave, each margin (12 m, two
+# cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside.
+# Types 1-3 (matrix, bedding, water) are the window's, 4-5 (matrix, bedding) the outside's, each
+# with its own h and mass; the pairs across the two are mixed (pair_modify mix arithmetic).
 # Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v",
 # <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
 # and <out>.dump every t_dump s of the excavation phase (id type x y vx vy i_phase i_crack,
@@ -91,6 +96,10 @@ variable        R_cave index 6.0
 variable        gap index 2.0
 variable        t_balance index 1.0               # longest in-situ phase (s); ends when balanced
 variable        dt_out index 2.0e-3               # monitor interval (s)
+variable        dx_fine index 0                   # > 0: the windows' spacing (see the header)
+variable        margin index 12.0
+if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.5*v_dx))" then &
+  "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/2, dx) = [$(0.5*v_dx), ${dx})'" "quit 1"
 
 # geometry
 variable        xt equal 0.5*${L}                 # tunnel axis
@@ -114,6 +123,9 @@ if "${dip} < 0 || ${dip} > 90" then "print 'QYS deck: dip must be in [0, 90] deg
 
 variable        h equal ${hfac}*${dx}
 variable        hw equal ${hfac_w}*${dx}
+variable        dxw equal ternary(${dx_fine}>0,${dx_fine},${dx})   # the spacing of the windows (water, IPs near the openings)
+variable        hf equal ${hfac}*${dxw}
+variable        hwf equal ${hfac_w}*${dxw}
 variable        m equal ${rho_r}*${dx}^2
 variable        pt equal 3*${dx}                  # boundary thickness
 variable        K1 equal ${E1}/(3*(1-2*${nu1}))   # bulk moduli of the stress monitor below
@@ -122,10 +134,11 @@ variable        kn1 equal ${kfac}*${E1}
 variable        kn2 equal ${kfac}*${E2}
 
 region          box block -5 75 -5 75 -0.5 0.5 units box
-create_box      3 box
+variable        ntypes equal ternary(${dx_fine}>0,5,3)
+create_box      ${ntypes} box
 lattice         sq ${dx} origin 0.5 0.5 0.0
 region          all block -${pt} $(v_L+v_pt) -${pt} $(v_L+v_pt) INF INF units box
-create_atoms    1 region all
+if "${dx_fine} > 0" then "include qys_windows.inc" else "create_atoms 1 region all"
 region          c1 block INF 0 INF 0 INF INF units box
 region          c2 block ${L} INF INF 0 INF INF units box
 region          c3 block INF 0 ${L} INF INF INF units box
@@ -133,8 +146,9 @@ region          c4 block ${L} INF ${L} INF INF INF units box
 region          corner union 4 c1 c2 c3 c4 units box
 group           corner region corner
 delete_atoms    group corner
-mass            1*2 ${m}
-mass            3 $(1000.0*v_dx^2)
+mass            1*2 $(v_rho_r*v_dxw^2)
+mass            3 $(1000.0*v_dxw^2)
+if "${dx_fine} > 0" then "mass 4*5 ${m}"
 reset_atoms     id sort yes
 region          bot block 0 ${L} INF 0 INF INF units box
 region          top block 0 ${L} ${L} INF INF INF units box
@@ -158,22 +172,34 @@ set             group all d_wfac 1.0
 # bedding, then the cave (the water overwrites bedding particles inside it)
 # (reference point a quarter spacing off the domain centre, so that no band edge falls on a
 # lattice row: with edges on rows, a 1 m band at dx = 1 m takes two rows instead of one)
-fix             bedding rock cdsph/eps type 2 layers ${dip} ${spacing} ${thick} &
-                $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)
-fix             cave rock cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}
+# (two resolutions: each band its own bedding type, its reference point a quarter of its own
+# spacing off the centre)
+if "${dx_fine} > 0" then &
+  "group rock_fine intersect rock window_atoms" &
+  "group rock_coarse subtract rock window_atoms" &
+  "fix bedding rock_fine cdsph/eps type 2 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxw) $(0.5*v_L+0.25*v_dxw)" &
+  "fix bedding_coarse rock_coarse cdsph/eps type 5 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)" &
+  "fix cave rock_fine cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}" &
+else &
+  "fix bedding rock cdsph/eps type 2 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)" &
+  "fix cave rock cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}"
 
 pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
                 sph/dp-contact sph/fluid-lj kernel cubic delta 0.1
-pair_coeff      * * sph/rock-damage ${rho_r} ${E1} ${nu1} ${h} beta1 1 beta2 2 dp ${dx}
-pair_coeff      2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 dp ${dx}
-pair_coeff      * * sph/dp-contact ${kn1} ${kn1} ${mu1} ${dx}
-pair_coeff      * 2 sph/dp-contact ${kn2} ${kn2} ${mu2} ${dx}
-pair_coeff      * 3 sph/dp-contact 0 0 0 ${dx}          # water is not a contact partner
-pair_coeff      * 3 sph/fluid-lj 1000.0 ${c0w} ${hw} r0 ${dx}    # pairs with water only: the rock pairs keep the rock's cutoff
+if "${dx_fine} > 0" then "include qys_windows_pairs.inc" else &
+  "pair_coeff * * sph/rock-damage ${rho_r} ${E1} ${nu1} ${h} beta1 1 beta2 2 dp ${dx}" &
+  "pair_coeff 2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 dp ${dx}" &
+  "pair_coeff * * sph/dp-contact ${kn1} ${kn1} ${mu1} ${dx}" &
+  "pair_coeff * 2 sph/dp-contact ${kn2} ${kn2} ${mu2} ${dx}" &
+  "pair_coeff * 3 sph/dp-contact 0 0 0 ${dx}"
+# water: the pairs with water only (the rock pairs keep the rock's cutoff)
+pair_coeff      * 3 sph/fluid-lj 1000.0 ${c0w} ${hwf} r0 ${dxw}
 fix             integrate all cdsph/integrate
 fix             grav all gravity 9.81 vector 0 -1 0
+if "${dx_fine} > 0" then "variable coarse_strength string 'strength 4 ${c1} ${phi1} ${sigt1} strength 5 ${c2} ${phi2} ${sigt2}'" &
+  else "variable coarse_strength string ''"
 fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
-                strength 2 ${c2} ${phi2} ${sigt2} weibull ${m_weibull} ${seed} smooth yes switch off
+                strength 2 ${c2} ${phi2} ${sigt2} ${coarse_strength} weibull ${m_weibull} ${seed} smooth yes switch off
 
 # ------------------------------------------------------------------ (1) in-situ stress
 # servo gain (m/s per unit relative stress error) and top speed, drag relaxation time tau
@@ -230,7 +256,7 @@ region          probe sphere ${xp} ${yp} 0 ${r_probe} side in units box
 group           probe region probe
 compute         dsp probe displace/atom
 variable        isip atom i_phase==1
-variable        Ka atom ternary(type==2,${K2},${K1})
+variable        Ka atom ternary(type==2||type==5,${K2},${K1})
 variable        syy atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[2])
 variable        sxx atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[1])
 compute         pr all reduce/region probe sum v_isip v_syy v_sxx
