@@ -1,0 +1,67 @@
+"""Cost of the QYS scene with two resolutions against the uniform scene at the windows' spacing
+(issue 16, item 4), both in one call.
+
+    .venv/bin/python bench/qys_windows.py [--deck qys_bottom_60] [--dx 1.0] [--dx-fine 0.5]
+                                          [--steps 200] [--np 1]         # about 2 minutes
+
+Each run does --steps steps of the in-situ phase (strengths off) and --steps of the excavation
+(strengths on, the tunnel excavated at its first step); prints particles, loop time per phase,
+seconds per step, bytes per particle (LAMMPS' per-rank memory x ranks / particles) and the
+two-band run's ratios to the uniform one. Measures; asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "python"))
+from cdsph import io, launch, physics  # noqa: E402
+
+CP = physics.p_wave_speed(12.0e9, 0.25, 2500.0)    # qys_scene.inc's matrix: 2400 m/s
+_MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
+
+
+def run(work: Path, name: str, deck: str, vars_: dict, spacing: float, steps: int, np_: int):
+    dt = 0.25 * 1.2 * spacing / CP          # the finest band's time step
+    log = work / f"log.{name}"
+    launch.run(f"{deck}.in", launch.QYS, {**vars_, "t_balance": (steps + 0.5) * dt,
+                                          "t_end": steps * dt, "out": work / name,
+                                          "t_dump": 4 * steps * dt}, log=log, np_=np_).check()
+    lg = io.read_log(log)
+    mem = [float(m) for m in _MEM.findall(log.read_text())]
+    n = lg.atoms[0]
+    return {"atoms": n, "insitu": lg.loop_times[0], "dig": lg.loop_times[-1],
+            "steps": lg.steps[0], "bytes": mem[0] * 2 ** 20 * np_ / n}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--deck", default="qys_bottom_60")
+    ap.add_argument("--dx", type=float, default=1.0, help="spacing outside the windows (m)")
+    ap.add_argument("--dx-fine", type=float, default=0.5, help="spacing in the windows (m)")
+    ap.add_argument("--steps", type=int, default=200, help="steps of each phase")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        uni = run(work, "uniform", a.deck, {"dx": a.dx_fine}, a.dx_fine, a.steps, a.np)
+        two = run(work, "windows", a.deck, {"dx": a.dx, "dx_fine": a.dx_fine}, a.dx_fine,
+                  a.steps, a.np)
+    print(f"{a.deck}, {a.np} rank(s), {a.steps} steps per phase: uniform dx {a.dx_fine} m "
+          f"against dx {a.dx} m with {a.dx_fine} m windows")
+    print(f"{'':9s} {'particles':>9s} {'in-situ (s)':>11s} {'excavation (s)':>14s} "
+          f"{'B/particle':>10s}")
+    for name, r in (("uniform", uni), ("windows", two)):
+        print(f"{name:9s} {r['atoms']:9d} {r['insitu']:11.2f} {r['dig']:14.2f} {r['bytes']:10.0f}")
+    print(f"windows / uniform: particles {two['atoms'] / uni['atoms']:.3f}, in-situ seconds per "
+          f"step {two['insitu'] / uni['insitu']:.3f}, excavation {two['dig'] / uni['dig']:.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
