@@ -117,7 +117,7 @@ endif()
 # install (CDSPH_INPUTS=<prefix>/share/cdsph/lammps-inputs). 'cmake --install build' installs
 # LAMMPS (lmp, liblammps, headers, potentials) and these; '--component cdsph' only these two.
 install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/lammps-inputs" DESTINATION "${CMAKE_INSTALL_DATADIR}/cdsph"
-        COMPONENT cdsph FILES_MATCHING PATTERN "*.in" PATTERN "*.inc" PATTERN "README.md" PATTERN "log.*")
+        COMPONENT cdsph FILES_MATCHING PATTERN "*.in" PATTERN "*.inc" PATTERN "README.md" PATTERN "log.*.g++.*")
 
 # unit tests of the sub-models (src/cdsph_*.h) with GoogleTest, as LAMMPS' unittest/ does:
 # build/cdsph_unit, run by tests/test_submodels.py

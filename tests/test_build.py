@@ -93,6 +93,9 @@ def test_install_rule_puts_the_plugin_where_lammps_finds_it(tmp_path):
     decks = tmp_path / "share" / "cdsph" / "lammps-inputs"
     assert (decks / "benchmarks" / "hydrostatic.in").is_file()
     assert (decks / "qys" / "qys_scene.inc").is_file() and not list(decks.rglob("*.dat"))
+    assert (decks / "benchmarks" / "README.md").is_file()
+    assert list(decks.glob("benchmarks/log.*.sliding_block.g++.1"))      # the reference logs
+    assert not list(decks.rglob("log.lammps"))
     (tmp_path / "i.in").write_text("info\n")
     p = subprocess.run([str(LMP), "-in", str(tmp_path / "i.in"), "-log", "none"],
                        capture_output=True, text=True,
