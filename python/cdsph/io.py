@@ -236,7 +236,13 @@ class Frame:
 
 def read_dump(path: str | Path) -> list[Frame]:
     """Read every frame of a LAMMPS ``dump custom`` text file into numpy arrays by column name, up
-    to the last complete frame (a dump cut off or still being written: IncompleteWarning)."""
+    to the last complete frame (a dump cut off or still being written: IncompleteWarning).
+
+    Hand-written on purpose (issue 19): MDAnalysis's LAMMPSDUMP reader opens the decks' dumps but
+    refuses a dump whose particle count changes between frames (the QYS excavation deletes the
+    tunnel's particles; fragments leave the box), a frame that starts with ``ITEM: TIME``
+    (``-var dump_time 1``) and a cut-off last frame; lammps.formats has no dump reader and OVITO
+    is not a dependency. tests/test_outputs.py opens the same dumps with MDAnalysis."""
     frames: list[Frame] = []
     lines, _ = _complete_lines(read_text(path, "a LAMMPS dump"))
     i = 0
