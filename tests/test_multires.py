@@ -225,15 +225,17 @@ def total_mass(dump, size=70.0):
     return data[inside, cols.index("mass")].sum(), int(inside.sum())
 
 
-def test_qys_windows_fill_the_domain(tmp_path):
-    """qys_roof_0 with two resolutions (dx 2 m, windows at 1 m) against the uniform 1 m scene:
-    the windows and the outside fill the same domain, so the mass inside it (rock, bedding, cave
-    water; the excavated tunnel removed) agrees within 1% (the staircase of the cave's disc and of
-    the tunnel's outline cut from two lattices), and the two-band scene holds fewer particles."""
+@pytest.mark.parametrize("fine,uniform", [(1.0, 1.0), (0.5, 0.5)], ids=["two-bands", "three-bands"])
+def test_qys_windows_fill_the_domain(tmp_path, fine, uniform):
+    """qys_roof_0 with dx 2 m outside and windows at 1 m (two bands) or at 0.5 m with a 1 m shell
+    (three bands) against the uniform scene at the windows' spacing: the bands fill the same
+    domain, so the mass inside it (rock, bedding, cave water; the excavated tunnel removed) agrees
+    within 1% (the staircase of the cave's disc and of the tunnel's outline cut from different
+    lattices), and the banded scene holds fewer particles."""
     qys = ROOT / "lammps-inputs" / "qys"
     common = {"t_balance": 0.004, "t_end": 0.002, "t_dump": 0.002}
     runs = {}
-    for name, v in (("uniform", {"dx": 1.0}), ("bands", {"dx": 2.0, "dx_fine": 1.0})):
+    for name, v in (("uniform", {"dx": uniform}), ("bands", {"dx": 2.0, "dx_fine": fine})):
         out = run_lmp(qys / "qys_roof_0.in", tmp_path / name, cwd=qys, timeout=300,
                       vars={**common, **v, "out": tmp_path / name / "q"}).stdout
         runs[name] = total_mass(tmp_path / name / "q.dump")

@@ -1,12 +1,14 @@
 # Common body of the 20 QYS karst-tunnel scenarios of the paper's Sec. 4 (Table 3, Figs. 7-16).
 # Each qys_<side>_<dip>.in sets `side` (roof, bottom, left, right) and `dip` (deg) and includes this.
 #   mpirun -np N lmp -in qys_bottom_60.in [-var dx 1.0] [-var t_end 2.0] [-var out qys_bottom_60]
-#        [-var t_dump 0.25] [-var seed 20151] [-var dx_fine D [-var margin 12]]
-# Two resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/2 <= D < dx) puts particles of
+#        [-var t_dump 0.25] [-var seed 20151] [-var dx_fine D [-var margin 12] [-var shell 6]]
+# Several resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/4 <= D < dx) puts particles of
 # spacing D in two square windows, around the tunnel and around the cave, each margin (12 m, two
-# cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside.
-# Types 1-3 (matrix, bedding, water) are the window's, 4-5 (matrix, bedding) the outside's, each
-# with its own h and mass; the pairs across the two are mixed (pair_modify mix arithmetic).
+# cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside; for
+# D < dx/2 a shell of width `shell` (6 m) around the windows at 2 D keeps every spacing ratio at
+# most 2 (e.g. -var dx 0.8 -var dx_fine 0.2: 0.2 / 0.4 / 0.8 m). Types 1-3 (matrix, bedding,
+# water) are the windows', 4-5 (matrix, bedding) the outside's, 6-7 the shell's, each with its own
+# h and mass; the pairs across the bands are mixed (pair_coeff I J <style> mix).
 # Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v",
 # <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
 # and <out>.dump every t_dump s of the excavation phase (id type x y vx vy i_phase i_crack,
@@ -98,8 +100,11 @@ variable        t_balance index 1.0               # longest in-situ phase (s); e
 variable        dt_out index 2.0e-3               # monitor interval (s)
 variable        dx_fine index 0                   # > 0: the windows' spacing (see the header)
 variable        margin index 12.0
-if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.5*v_dx))" then &
-  "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/2, dx) = [$(0.5*v_dx), ${dx})'" "quit 1"
+variable        shell index 6.0                   # width of the 2 dx_fine shell when dx_fine < dx/2
+if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.25*v_dx))" then &
+  "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/4, dx) = [$(0.25*v_dx), ${dx})'" "quit 1"
+variable        nbands equal ternary(${dx_fine}>0,ternary(${dx_fine}<0.5*${dx},3,2),1)
+variable        dxm equal 2*${dx_fine}            # the shell's spacing (three bands)
 
 # geometry
 variable        xt equal 0.5*${L}                 # tunnel axis
@@ -134,7 +139,7 @@ variable        kn1 equal ${kfac}*${E1}
 variable        kn2 equal ${kfac}*${E2}
 
 region          box block -5 75 -5 75 -0.5 0.5 units box
-variable        ntypes equal ternary(${dx_fine}>0,5,3)
+variable        ntypes equal 2*${nbands}+1
 create_box      ${ntypes} box
 lattice         sq ${dx} origin 0.5 0.5 0.0
 region          all block -${pt} $(v_L+v_pt) -${pt} $(v_L+v_pt) INF INF units box
@@ -149,6 +154,7 @@ delete_atoms    group corner
 mass            1*2 $(v_rho_r*v_dxw^2)
 mass            3 $(1000.0*v_dxw^2)
 if "${dx_fine} > 0" then "mass 4*5 ${m}"
+if "${nbands} == 3" then "mass 6*7 $(v_rho_r*v_dxm^2)"
 reset_atoms     id sort yes
 region          bot block 0 ${L} INF 0 INF INF units box
 region          top block 0 ${L} ${L} INF INF INF units box
@@ -172,17 +178,20 @@ set             group all d_wfac 1.0
 # bedding, then the cave (the water overwrites bedding particles inside it)
 # (reference point a quarter spacing off the domain centre, so that no band edge falls on a
 # lattice row: with edges on rows, a 1 m band at dx = 1 m takes two rows instead of one)
-# (two resolutions: each band its own bedding type, its reference point a quarter of its own
+# (several resolutions: each band its own bedding type, its reference point a quarter of its own
 # spacing off the centre)
 if "${dx_fine} > 0" then &
   "group rock_fine intersect rock window_atoms" &
-  "group rock_coarse subtract rock window_atoms" &
+  "group rock_coarse subtract rock window_atoms shell_atoms" &
   "fix bedding rock_fine cdsph/eps type 2 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxw) $(0.5*v_L+0.25*v_dxw)" &
   "fix bedding_coarse rock_coarse cdsph/eps type 5 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)" &
   "fix cave rock_fine cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}" &
 else &
   "fix bedding rock cdsph/eps type 2 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dx) $(0.5*v_L+0.25*v_dx)" &
   "fix cave rock cdsph/eps water 3 ${p_cave} disc ${xcv} ${ycv} ${R_cave}"
+if "${nbands} == 3" then &
+  "group rock_mid intersect rock shell_atoms" &
+  "fix bedding_mid rock_mid cdsph/eps type 7 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxm) $(0.5*v_L+0.25*v_dxm)"
 
 pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
                 sph/dp-contact sph/fluid-lj kernel cubic delta 0.1
@@ -198,6 +207,7 @@ fix             integrate all cdsph/integrate
 fix             grav all gravity 9.81 vector 0 -1 0
 if "${dx_fine} > 0" then "variable coarse_strength string 'strength 4 ${c1} ${phi1} ${sigt1} strength 5 ${c2} ${phi2} ${sigt2}'" &
   else "variable coarse_strength string ''"
+if "${nbands} == 3" then "variable coarse_strength string '${coarse_strength} strength 6 ${c1} ${phi1} ${sigt1} strength 7 ${c2} ${phi2} ${sigt2}'"
 fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
                 strength 2 ${c2} ${phi2} ${sigt2} ${coarse_strength} weibull ${m_weibull} ${seed} smooth yes switch off
 
@@ -256,7 +266,7 @@ region          probe sphere ${xp} ${yp} 0 ${r_probe} side in units box
 group           probe region probe
 compute         dsp probe displace/atom
 variable        isip atom i_phase==1
-variable        Ka atom ternary(type==2||type==5,${K2},${K1})
+variable        Ka atom ternary(type==2||type==5||type==7,${K2},${K1})
 variable        syy atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[2])
 variable        sxx atom v_isip*((c_rh/d_rho0-1)*v_Ka-d2_S[1])
 compute         pr all reduce/region probe sum v_isip v_syy v_sxx

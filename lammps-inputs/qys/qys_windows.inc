@@ -1,9 +1,11 @@
-# Two resolutions for qys_scene.inc (-var dx_fine D; issue 16): particles of spacing D in two square
-# windows, one around the tunnel and one around the cave, each margin beyond the opening's bounding
-# box, with edges on multiples of dx (between the rows of both lattices); spacing dx outside.
-# Types 1 (matrix) in the windows and 4 (matrix) outside; fix cdsph/eps makes the bedding (2 and 5)
-# and the cave water (3) afterwards. Expects dx, dx_fine, margin, pt, the tunnel (xt, yf, yk) and
-# the cave (xcv, ycv, R_cave) and the region `all`; defines the group window_atoms.
+# Several resolutions for qys_scene.inc (-var dx_fine D; issue 16): particles of spacing D in two
+# square windows, one around the tunnel and one around the cave, each margin beyond the opening's
+# bounding box, with edges on multiples of dx (between the rows of every lattice); with three bands
+# (D < dx/2) a shell `shell` wide around them at 2 D; spacing dx outside. Types 1 (matrix) in the
+# windows, 6 in the shell and 4 outside; fix cdsph/eps makes the bedding (2, 7, 5) and the cave
+# water (3) afterwards. Expects dx, dx_fine, dxm, nbands, margin, shell, pt, the tunnel (xt, yf,
+# yk), the cave (xcv, ycv, R_cave) and the region `all`; defines the groups window_atoms and
+# shell_atoms.
 variable        wt_xlo equal floor((${xt}-5.0-${margin})/${dx})*${dx}
 variable        wt_xhi equal ceil((${xt}+5.0+${margin})/${dx})*${dx}
 variable        wt_ylo equal floor((${yf}-${margin})/${dx})*${dx}
@@ -18,10 +20,20 @@ region          out_t block ${wt_xlo} ${wt_xhi} ${wt_ylo} ${wt_yhi} INF INF side
 region          out_c block ${wc_xlo} ${wc_xhi} ${wc_ylo} ${wc_yhi} INF INF side out units box
 region          windows union 2 win_t win_c
 region          in_windows intersect 2 all windows
-region          outside intersect 3 all out_t out_c
+# the shell (three bands): the windows grown by `shell` (a multiple of dx), less the windows
+variable        sw equal ternary(${nbands}==3,ceil(${shell}/${dx})*${dx},0)
+region          grown_t block $(v_wt_xlo-v_sw) $(v_wt_xhi+v_sw) $(v_wt_ylo-v_sw) $(v_wt_yhi+v_sw) INF INF units box
+region          grown_c block $(v_wc_xlo-v_sw) $(v_wc_xhi+v_sw) $(v_wc_ylo-v_sw) $(v_wc_yhi+v_sw) INF INF units box
+region          gout_t block $(v_wt_xlo-v_sw) $(v_wt_xhi+v_sw) $(v_wt_ylo-v_sw) $(v_wt_yhi+v_sw) INF INF side out units box
+region          gout_c block $(v_wc_xlo-v_sw) $(v_wc_xhi+v_sw) $(v_wc_ylo-v_sw) $(v_wc_yhi+v_sw) INF INF side out units box
+region          grown union 2 grown_t grown_c
+region          in_shell intersect 4 all grown out_t out_c
+region          outside intersect 3 all gout_t gout_c
 create_atoms    4 region outside
+if "${nbands} == 3" then "lattice sq ${dxm} origin 0.5 0.5 0.0" "create_atoms 6 region in_shell"
 lattice         sq ${dx_fine} origin 0.5 0.5 0.0
 create_atoms    1 region in_windows
 lattice         sq ${dx} origin 0.5 0.5 0.0
 group           window_atoms region in_windows
-print           "QYS two resolutions: dx_fine ${dx_fine} m in the windows [${wt_xlo}, ${wt_xhi}] x [${wt_ylo}, ${wt_yhi}] (tunnel) and [${wc_xlo}, ${wc_xhi}] x [${wc_ylo}, ${wc_yhi}] (cave), dx ${dx} m outside: $(count(window_atoms)) and $(count(all)-count(window_atoms)) particles"
+if "${nbands} == 3" then "group shell_atoms region in_shell" else "group shell_atoms empty"
+print           "QYS resolutions: dx_fine ${dx_fine} m in the windows [${wt_xlo}, ${wt_xhi}] x [${wt_ylo}, ${wt_yhi}] (tunnel) and [${wc_xlo}, ${wc_xhi}] x [${wc_ylo}, ${wc_yhi}] (cave), $(ternary(v_nbands==3,v_dxm,0)) m in a shell $(v_sw) m wide (0: none), dx ${dx} m outside: $(count(window_atoms)), $(count(shell_atoms)) and $(count(all)-count(window_atoms)-count(shell_atoms)) particles"
