@@ -36,4 +36,4 @@ create_atoms    1 region in_windows
 lattice         sq ${dx} origin 0.5 0.5 0.0
 group           window_atoms region in_windows
 if "${nbands} == 3" then "group shell_atoms region in_shell" else "group shell_atoms empty"
-print           "QYS resolutions: dx_fine ${dx_fine} m in the windows [${wt_xlo}, ${wt_xhi}] x [${wt_ylo}, ${wt_yhi}] (tunnel) and [${wc_xlo}, ${wc_xhi}] x [${wc_ylo}, ${wc_yhi}] (cave), $(ternary(v_nbands==3,v_dxm,0)) m in a shell $(v_sw) m wide (0: none), dx ${dx} m outside: $(count(window_atoms)), $(count(shell_atoms)) and $(count(all)-count(window_atoms)-count(shell_atoms)) particles"
+print           "QYS resolutions: dx_fine ${dx_fine} m in the windows [${wt_xlo}, ${wt_xhi}] x [${wt_ylo}, ${wt_yhi}] (tunnel) and [${wc_xlo}, ${wc_xhi}] x [${wc_ylo}, ${wc_yhi}] (cave), $(ternary(v_nbands==3,v_dxm,0):%.4g) m in a shell $(v_sw:%.4g) m wide (0: none), dx ${dx} m outside: $(count(window_atoms)), $(count(shell_atoms)) and $(count(all)-count(window_atoms)-count(shell_atoms)) particles"
