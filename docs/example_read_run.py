@@ -4,10 +4,10 @@ Every deck writes a table ``<out>.dat`` (columns named in its last comment line)
 dump ``<out>.dump`` (docs/decks.md#the-particle-dump). Run one, e.g. the sliding block (about
 2 s on one core):
 
-    cd lammps-inputs/benchmarks
-    ../../build/lmp -in sliding_block.in -var out /tmp/slide
+    mkdir -p runs && cd lammps-inputs/benchmarks
+    ../../build/lmp -in sliding_block.in -var out ../../runs/slide
     cd ../..
-    .venv/bin/python docs/example_read_run.py /tmp/slide -o /tmp/slide.png
+    .venv/bin/python docs/example_read_run.py runs/slide -o runs/slide.png
 
 It prints what the run holds and writes one figure: each column of the table against time, and
 the particles of the dump's last frame coloured by their von Mises stress (``sigma_vm``), drawn
@@ -22,11 +22,11 @@ to give each frame its time (OVITO's ``Time`` attribute). From OVITO's Python mo
 ``ovito`` package, not installed by scripts/setup.sh):
 
     from ovito.io import import_file
-    pipeline = import_file("/tmp/slide.dump")
+    pipeline = import_file("runs/slide.dump")
     data = pipeline.compute(pipeline.source.num_frames - 1)
     print(data.particles["sigma_vm"][:5])
 
-ParaView: ``cdsph vtk /tmp/slide.dump -o /tmp/vtk`` writes a .vtu per frame and a .pvd series.
+ParaView: ``cdsph vtk runs/slide.dump -o runs/vtk`` writes a .vtu per frame and a .pvd series.
 """
 
 from __future__ import annotations
