@@ -2,12 +2,13 @@
 (issue 16, item 4), both in one call.
 
     .venv/bin/python bench/qys_windows.py [--deck qys_bottom_60] [--dx 1.0] [--dx-fine 0.5]
-                                          [--steps 200] [--np 1]         # about 2 minutes
+                                          [--steps 400] [--np 1] [--repeat 3]   # about 2 minutes
 
 Each run does --steps steps of the in-situ phase (strengths off) and --steps of the excavation
 (strengths on, the tunnel excavated at its first step); prints particles, loop time per phase,
 seconds per step, bytes per particle (LAMMPS' per-rank memory x ranks / particles) and the
-two-band run's ratios to the uniform one. Measures; asserts nothing.
+two-band run's ratios to the uniform one (medians over --repeat interleaved pairs: single runs
+on these machines move by 10-25%). Measures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -44,22 +45,31 @@ def main() -> int:
     ap.add_argument("--deck", default="qys_bottom_60")
     ap.add_argument("--dx", type=float, default=1.0, help="spacing outside the windows (m)")
     ap.add_argument("--dx-fine", type=float, default=0.5, help="spacing in the windows (m)")
-    ap.add_argument("--steps", type=int, default=200, help="steps of each phase")
+    ap.add_argument("--steps", type=int, default=400, help="steps of each phase")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per run")
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="pairs of runs, interleaved (uniform, windows, uniform, ...); the ratios "
+                    "are the medians over the pairs, with their range")
     a = ap.parse_args()
+    pairs = []
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
-        uni = run(work, "uniform", a.deck, {"dx": a.dx_fine}, a.dx_fine, a.steps, a.np)
-        two = run(work, "windows", a.deck, {"dx": a.dx, "dx_fine": a.dx_fine}, a.dx_fine,
-                  a.steps, a.np)
+        for _ in range(a.repeat):
+            uni = run(work, "uniform", a.deck, {"dx": a.dx_fine}, a.dx_fine, a.steps, a.np)
+            two = run(work, "windows", a.deck, {"dx": a.dx, "dx_fine": a.dx_fine}, a.dx_fine,
+                      a.steps, a.np)
+            pairs.append((uni, two))
     print(f"{a.deck}, {a.np} rank(s), {a.steps} steps per phase: uniform dx {a.dx_fine} m "
           f"against dx {a.dx} m with {a.dx_fine} m windows")
     print(f"{'':9s} {'particles':>9s} {'in-situ (s)':>11s} {'excavation (s)':>14s} "
           f"{'B/particle':>10s}")
-    for name, r in (("uniform", uni), ("windows", two)):
+    for name, r in (("uniform", uni), ("windows", two)):    # the last pair
         print(f"{name:9s} {r['atoms']:9d} {r['insitu']:11.2f} {r['dig']:14.2f} {r['bytes']:10.0f}")
-    print(f"windows / uniform: particles {two['atoms'] / uni['atoms']:.3f}, in-situ seconds per "
-          f"step {two['insitu'] / uni['insitu']:.3f}, excavation {two['dig'] / uni['dig']:.3f}")
+    for key, label in (("insitu", "in-situ"), ("dig", "excavation")):
+        r = sorted(t[key] / u[key] for u, t in pairs)
+        print(f"windows / uniform, {label} seconds per step: median {r[len(r) // 2]:.3f} "
+              f"(range {r[0]:.3f}-{r[-1]:.3f} over {len(r)} interleaved pairs)")
+    print(f"windows / uniform: particles {two['atoms'] / uni['atoms']:.3f}")
     return 0
 
 
