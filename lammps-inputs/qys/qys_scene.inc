@@ -2,6 +2,7 @@
 # Each qys_<side>_<dip>.in sets `side` (roof, bottom, left, right) and `dip` (deg) and includes this.
 #   mpirun -np N lmp -in qys_bottom_60.in [-var dx 1.0] [-var t_end 2.0] [-var out qys_bottom_60]
 #        [-var t_dump 0.25] [-var seed 20151] [-var dx_fine D [-var margin 12] [-var shell 6]]
+#        [-var faces split|full]
 # Several resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/4 <= D < dx) puts particles of
 # spacing D in two square windows, around the tunnel and around the cave, each margin (12 m, two
 # cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside; for
@@ -101,6 +102,9 @@ variable        dt_out index 2.0e-3               # monitor interval (s)
 variable        dx_fine index 0                   # > 0: the windows' spacing (see the header)
 variable        margin index 12.0
 variable        shell index 6.0                   # width of the 2 dx_fine shell when dx_fine < dx/2
+variable        faces index split                 # split (corners removed, each face spans L) or
+                                                  # full (each face spans L + 2 pt, area L + 2 pt)
+if "${faces} != split && ${faces} != full" then "print 'QYS deck: faces must be split or full, got ${faces}'" "quit 1"
 if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.25*v_dx))" then &
   "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/4, dx) = [$(0.25*v_dx), ${dx})'" "quit 1"
 variable        nbands equal ternary(${dx_fine}>0,ternary(${dx_fine}<0.5*${dx},3,2),1)
@@ -150,16 +154,21 @@ region          c3 block INF 0 ${L} INF INF INF units box
 region          c4 block ${L} INF ${L} INF INF INF units box
 region          corner union 4 c1 c2 c3 c4 units box
 group           corner region corner
-delete_atoms    group corner
+if "${faces} == split" then "delete_atoms group corner"
 mass            1*2 $(v_rho_r*v_dxw^2)
 mass            3 $(1000.0*v_dxw^2)
 if "${dx_fine} > 0" then "mass 4*5 ${m}"
 if "${nbands} == 3" then "mass 6*7 $(v_rho_r*v_dxm^2)"
 reset_atoms     id sort yes
-region          bot block 0 ${L} INF 0 INF INF units box
-region          top block 0 ${L} ${L} INF INF INF units box
-region          lft block INF 0 0 ${L} INF INF units box
-region          rgt block ${L} INF 0 ${L} INF INF units box
+# faces full: each face spans its side with the corner blocks (a corner particle belongs to two
+# faces, each constraining its own normal) and has that length as its area; split (the default)
+# loses part of the load to the rows of the perpendicular faces (docs/qys.md, bench/face_load.py)
+if "${faces} == full" then "variable flo equal -${pt}" "variable fhi equal ${L}+${pt}" "variable area equal ${L}+2*${pt}" &
+  else "variable flo equal 0" "variable fhi equal ${L}" "variable area equal ${L}"
+region          bot block ${flo} ${fhi} INF 0 INF INF units box
+region          top block ${flo} ${fhi} ${L} INF INF INF units box
+region          lft block INF 0 ${flo} ${fhi} INF INF units box
+region          rgt block ${L} INF ${flo} ${fhi} INF INF units box
 group           bot region bot
 group           top region top
 group           lft region lft
@@ -216,11 +225,11 @@ fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
 variable        gain index 2.0
 variable        vmax index 0.5
 variable        tau index 0.05
-fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${L} tangential free
-fix             llft lft cdsph/load velocity 0 0 0 normal x - area ${L} tangential free
-fix             ltop top cdsph/load servo y + target ${sv} gain ${gain} vmax ${vmax} area ${L} &
+fix             lbot bot cdsph/load velocity 0 0 0 normal y - area ${area} tangential free
+fix             llft lft cdsph/load velocity 0 0 0 normal x - area ${area} tangential free
+fix             ltop top cdsph/load servo y + target ${sv} gain ${gain} vmax ${vmax} area ${area} &
                 tol 0.01 hold 200 tangential free
-fix             lrgt rgt cdsph/load servo x + target ${sh} gain ${gain} vmax ${vmax} area ${L} &
+fix             lrgt rgt cdsph/load servo x + target ${sh} gain ${gain} vmax ${vmax} area ${area} &
                 tol 0.01 hold 200 tangential free
 # drag of relaxation time tau (the period of the domain's fundamental mode is 4 L / c_p = 0.12 s)
 fix             drag rock viscous $(v_m/v_tau)
