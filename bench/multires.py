@@ -36,11 +36,7 @@ _REF = re.compile(r"sigma_t_crown = ([-0-9.e+]+) Pa, sigma_t_wall = ([-0-9.e+]+)
 
 
 def last_frame(dump: Path) -> dict:
-    lines = dump.read_text().splitlines()
-    start = [k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS")][-1]
-    cols = lines[start].split()[2:]
-    data = np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
-    return dict(zip(cols, data.T))
+    return io.read_dump(dump)[-1].data
 
 
 def odd_even(frame: dict, centre=35.0, a=5.0, size=70.0) -> float:

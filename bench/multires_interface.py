@@ -18,8 +18,13 @@ built, and the same after moving the particles of the interface rows to zero sum
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+from cdsph import physics  # noqa: E402
 
 RHO0, C0, G = 1000.0, 40.0, 9.81
 B = C0 ** 2 * RHO0 / 7
@@ -27,9 +32,8 @@ K = RHO0 * G / B
 
 
 def dwendland(r, h):
-    """dW/dr of the 2D Wendland C2 kernel (support 2h)."""
-    q = r / h
-    return np.where(q < 2, -5 * q * (1 - q / 2) ** 3, 0.0) * 7 / (4 * np.pi * h * h) / h
+    """dW/dr of the 2D Wendland C2 kernel (support 2h; cdsph.physics, as the pair styles)."""
+    return physics.kernel_derivative("wendland", r, h, 2)
 
 
 def column(dx, y_band, height, width):
@@ -45,7 +49,7 @@ def pair_gradients(x, y, h, width, rule):
     ddx -= width * np.round(ddx / width)
     ddy = y[:, None] - y[None, :]
     r = np.hypot(ddx, ddy)
-    np.fill_diagonal(r, np.inf)
+    np.fill_diagonal(r, 1.0e30)    # a particle is not its own neighbour (W = 0 beyond 2h)
     hi, hj = np.broadcast_arrays(h[:, None], h[None, :])
     if rule == "mean":
         dw = dwendland(r, 0.5 * (hi + hj))
@@ -53,8 +57,7 @@ def pair_gradients(x, y, h, width, rule):
         dw = dwendland(r, np.maximum(hi, hj))
     else:
         dw = 0.5 * (dwendland(r, hi) + dwendland(r, hj))
-    rr = np.where(np.isinf(r), 1.0, r)
-    return dw * ddx / rr, dw * ddy / rr
+    return dw * ddx / r, dw * ddy / r
 
 
 def relax(x, y, s, h, width, height, steps=300):

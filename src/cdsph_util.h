@@ -142,6 +142,13 @@ namespace CDSPH {
     return true;
   }
 
+  // the arithmetic mean of a per type pair coefficient over (i, i) and (j, j): every mixing rule of
+  // the CDSPH pair styles (init_one and the time-step limits)
+  inline double mix_mean(double **a, int i, int j)
+  {
+    return 0.5 * (a[i][i] + a[j][j]);
+  }
+
   // the error of a pair to mix whose I I or J J has no coefficients of its own
   inline void check_mix_sources(const char *file, int line, Error *error, const std::string &style,
                                 int **setflag, int i, int j)

@@ -348,7 +348,7 @@ void PairSPHDPContact::init_style()
       // a mixed pair (init_one, after this) takes the mean stiffness of its two types
       const bool mix = mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
       if (!setflag[i][j] && !mix) continue;
-      const double kij = mix ? 0.5 * (kn[i][i] + kn[j][j]) : kn[i][j];
+      const double kij = mix ? mix_mean(kn, i, j) : kn[i][j];
       if (kij <= 0.0) continue;
       const double mi = mmin[i], mj = mmin[j];
       if (mi == none && mj == none) continue;
@@ -405,14 +405,11 @@ double PairSPHDPContact::init_one(int i, int j)
     check_mix_sources(FLERR, error, "sph/dp-contact", setflag, i, j);
     did_mix = true;
     // particles of two spacings: d0 = (R_i + R_j)/2 is the mean of d0_ii = R_i and d0_jj = R_j
-    auto mean = [&](double **a) {
-      return 0.5 * (a[i][i] + a[j][j]);
-    };
-    kn[i][j] = mean(kn);
-    ks[i][j] = mean(ks);
-    mu[i][j] = mean(mu);
-    d0[i][j] = mean(d0);
-    zeta[i][j] = mean(zeta);
+    kn[i][j] = mix_mean(kn, i, j);
+    ks[i][j] = mix_mean(ks, i, j);
+    mu[i][j] = mix_mean(mu, i, j);
+    d0[i][j] = mix_mean(d0, i, j);
+    zeta[i][j] = mix_mean(zeta, i, j);
   }
   kn[j][i] = kn[i][j];
   ks[j][i] = ks[i][j];

@@ -947,7 +947,7 @@ void PairSPHFluidLJ::init_style()
       if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
         // a mixed pair (init_one, after this) takes the mean h of its two types
         const bool mix = mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
-        const double hij = mix ? 0.5 * (h[i][i] + h[j][j]) : h[i][j];
+        const double hij = mix ? mix_mean(h, i, j) : h[i][j];
         const double dt = water_timestep(hij, MAX(c0[i], c0[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
         const double t = hij / MAX(c0[i], c0[j]);
@@ -1139,14 +1139,11 @@ double PairSPHFluidLJ::init_one(int i, int j)
     check_mix_sources(FLERR, error, "sph/fluid-lj", setflag, i, j);
     did_mix = true;
     // particles of two spacings: means of the two types' values (a default stays the default)
-    auto mean = [&](double **a) {
-      return 0.5 * (a[i][i] + a[j][j]);
-    };
-    h[i][j] = mean(h);
-    alpha[i][j] = mean(alpha);
-    beta[i][j] = mean(beta);
-    chi_set[i][j] = (chi_set[i][i] < 0.0 || chi_set[j][j] < 0.0) ? -1.0 : mean(chi_set);
-    r0_set[i][j] = (r0_set[i][i] < 0.0 || r0_set[j][j] < 0.0) ? -1.0 : mean(r0_set);
+    h[i][j] = mix_mean(h, i, j);
+    alpha[i][j] = mix_mean(alpha, i, j);
+    beta[i][j] = mix_mean(beta, i, j);
+    chi_set[i][j] = (chi_set[i][i] < 0.0 || chi_set[j][j] < 0.0) ? -1.0 : mix_mean(chi_set, i, j);
+    r0_set[i][j] = (r0_set[i][i] < 0.0 || r0_set[j][j] < 0.0) ? -1.0 : mix_mean(r0_set, i, j);
     cut[i][j] = SUPPORT * h[i][j];
   }
   h[j][i] = h[i][j];

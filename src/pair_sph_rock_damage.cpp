@@ -741,8 +741,8 @@ void PairSPHRockDamage::init_style()
       if (setflag[i][j] || mixable(setflag, mix_flag == ARITHMETIC, i, j)) {
         // a mixed pair (init_one, after this) takes the mean h and dp of its two types
         const bool set = !mixed_pair(setflag, mix_flag == ARITHMETIC, i, j);
-        const double hij = set ? h[i][j] : 0.5 * (h[i][i] + h[j][j]);
-        const double dij = set ? dp[i][j] : 0.5 * (dp[i][i] + dp[j][j]);
+        const double hij = set ? h[i][j] : mix_mean(h, i, j);
+        const double dij = set ? dp[i][j] : mix_mean(dp, i, j);
         const double dt = rock_timestep(hij, dij, MAX(cp[i], cp[j]));
         if (dtmax == 0.0 || dt < dtmax) dtmax = dt;
         const double t = hij / MAX(cp[i], cp[j]);
@@ -818,10 +818,10 @@ double PairSPHRockDamage::init_one(int i, int j)
     check_mix_sources(FLERR, error, "sph/rock-damage", setflag, i, j);
     did_mix = true;
     // particles of two spacings: the mean smoothing length and spacing of the two types
-    h[i][j] = 0.5 * (h[i][i] + h[j][j]);
-    dp[i][j] = 0.5 * (dp[i][i] + dp[j][j]);
-    beta1[i][j] = 0.5 * (beta1[i][i] + beta1[j][j]);
-    beta2[i][j] = 0.5 * (beta2[i][i] + beta2[j][j]);
+    h[i][j] = mix_mean(h, i, j);
+    dp[i][j] = mix_mean(dp, i, j);
+    beta1[i][j] = mix_mean(beta1, i, j);
+    beta2[i][j] = mix_mean(beta2, i, j);
     cut[i][j] = SUPPORT * h[i][j];
   }
   h[j][i] = h[i][j];

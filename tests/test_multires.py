@@ -121,7 +121,7 @@ def bands(tmp_path_factory):
 
 
 def test_water_column_across_bands_bottom(bands):
-    """Mean over the last quarter; measured 2026-12-15: +0.34% (uniform 1/30 m: +0.14%)."""
+    """Mean over the last quarter; measured 2026-12-15: +0.34% (uniform 1/30 m, last row: +0.14%)."""
     assert abs(bands[0]) < 0.01, f"bottom probe {bands[0]:+.2%} of exact hydrostatics"
 
 
@@ -148,7 +148,8 @@ def test_mixed_pairs_survive_a_restart(tmp_path):
               "fix i all cdsph/integrate\ncdsph/timestep\nrun 150\n" +
               dump.format(tmp_path / "two.dump"))
     out = run_lmp(None, tmp_path / "second", stdin=second, timeout=120).stdout
-    assert "mixed pair_coeff" not in out or "Generated 0 of 1 mixed" in out    # stored as set
+    # the restart file holds the mixed pair as set: nothing is mixed again
+    assert "Generated 0 of 1 mixed pair_coeff terms" in out, out[-2000:]
     a = np.loadtxt(tmp_path / "one.dump", skiprows=9)
     b = np.loadtxt(tmp_path / "two.dump", skiprows=9)
     assert a.shape == b.shape and np.array_equal(a, b), np.abs(a - b).max()
@@ -216,13 +217,10 @@ def test_mix_without_both_types_names_them(tmp_path):
 def total_mass(dump, size=70.0):
     """Mass and count of the particles inside the 70 x 70 m domain (the faces' rows, 3 dx thick,
     lie outside it)."""
-    lines = dump.read_text().splitlines()
-    start = [k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS")][-1]
-    cols = lines[start].split()[2:]
-    data = np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
-    x, y = data[:, cols.index("x")], data[:, cols.index("y")]
+    frame = io.read_dump(dump)[-1]
+    x, y = frame["x"], frame["y"]
     inside = (x > 0) & (x < size) & (y > 0) & (y < size)
-    return data[inside, cols.index("mass")].sum(), int(inside.sum())
+    return frame["mass"][inside].sum(), int(inside.sum())
 
 
 @pytest.mark.parametrize("fine,uniform", [(1.0, 1.0), (0.5, 0.5)], ids=["two-bands", "three-bands"])
