@@ -6,12 +6,19 @@
    The stress of each particle as the pair style that models it has it (tension positive):
      water (i_phase 0)     -P I, P the Tait pressure of pair sph/fluid-lj for the particle's type
                            (CDSPH::tait_pressure with the style's rho0 and B = c0^2 rho0 / 7)
-     rock (1) and DP (2)   -P I + S, P = K (rho/rho0 - 1) of pair sph/rock-damage for the type,
+     rock (1)              -P I + S, P = K (rho/rho0 - 1) of pair sph/rock-damage for the type,
                            degraded by the damage d_dmg (PairSPHRockDamage::particle_stress: the
-                           stress its momentum equation takes); a DP's rho and S are frozen when
-                           it cracks (fix cdsph/integrate), so its stress is the one it had then
+                           stress its momentum equation takes)
+     DP (2), dp contact    what its contacts carry (Love-Weber): -W_i / V_i, W_i the per-atom
+                           virial of pair sph/dp-contact (half of r_ij f_ij per contact, summed
+                           over ranks), V_i = m_i / rho_i; the default where sph/dp-contact is in
+                           use
+     DP (2), dp frozen     as rock: a DP's rho and S are frozen when it cracks (fix
+                           cdsph/integrate), so this is the stress it had then (the default
+                           without sph/dp-contact)
      boundary (3)          none (0): the water style extrapolates a wall pressure inside its own
                            force call only
+   'dp contact|frozen': which DP stress (above).
    'tait rho0 c0': particles of phase water or boundary that no CDSPH pair style models (the stock
    pair sph/taitwater) get -P I with the Tait pressure of these constants, as compute sph/probe.
    From the stress: pressure -tr(sigma)/3, von Mises sigma_vm = sqrt(3/2 s:s) of the deviator s of
@@ -30,6 +37,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "pair_sph_dp_contact.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
 #include "update.h"
@@ -41,6 +49,7 @@ using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 namespace {
+enum { DP_CONTACT, DP_FROZEN };
 enum Attribute {
   RHO,
   VOLUME,
@@ -72,7 +81,8 @@ const char *const attribute_list =
 
 ComputeCDSPHAtom::ComputeCDSPHAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), phase_index(-1), crack_index(-1), dmg_index(-1), tait_flag(0),
-    tait_rho0(0.0), tait_B(0.0), warned(0), rock(nullptr), water(nullptr)
+    tait_rho0(0.0), tait_B(0.0), warned(0), rock(nullptr), water(nullptr), dp_mode(DP_FROZEN),
+    dp_mode_given(0), contact(nullptr), cvir(nullptr)
 {
   if (!atom->rho_flag)
     error->all(FLERR, "Compute cdsph/atom requires atom_style sph (per-atom rho)");
@@ -92,6 +102,19 @@ ComputeCDSPHAtom::ComputeCDSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       tait_B = CDSPH::tait_B(c0, tait_rho0);
       tait_flag = 1;
       iarg += 3;
+      continue;
+    }
+    if (strcmp(arg[iarg], "dp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute cdsph/atom dp", error);
+      if (strcmp(arg[iarg + 1], "contact") == 0)
+        dp_mode = DP_CONTACT;
+      else if (strcmp(arg[iarg + 1], "frozen") == 0)
+        dp_mode = DP_FROZEN;
+      else
+        error->all(FLERR, "Compute cdsph/atom dp: expected contact or frozen, got '{}'",
+                   arg[iarg + 1]);
+      dp_mode_given = 1;
+      iarg += 2;
       continue;
     }
     int a = 0;
@@ -139,6 +162,17 @@ void ComputeCDSPHAtom::init()
     if (!rock) rock = dynamic_cast<PairSPHRockDamage *>(s);
     if (!water) water = dynamic_cast<PairSPHFluidLJ *>(s);
   }
+  contact = nullptr;
+  for (auto s : physics_styles(force))
+    if (!contact) contact = dynamic_cast<PairSPHDPContact *>(s);
+  if (dp_mode_given && dp_mode == DP_CONTACT && !contact)
+    error->all(FLERR,
+               "Compute cdsph/atom dp contact: needs pair style sph/dp-contact (alone or as a "
+               "hybrid sub-style); without it a DP touches nothing");
+  if (!dp_mode_given) dp_mode = contact ? DP_CONTACT : DP_FROZEN;
+  if (dp_mode != DP_CONTACT) contact = nullptr;
+  if (contact) contact->want_contact_virial();
+  cvir = nullptr;
   if (warned) return;
   // local particles of the group without a model, by phase (water, rock, DP)
   bigint none[3] = {0, 0, 0};
@@ -175,6 +209,13 @@ bool ComputeCDSPHAtom::state_of(int i, double *sigma)
   const int p = atom->ivector[phase_index][i];
   const int t = atom->type[i];
   double P = 0.0, r0, B;
+  if (p == DP && dp_mode == DP_CONTACT) {
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    if (!cvir || !(atom->rho[i] > 0.0)) return true;    // init(): no virial yet
+    const double vinv = atom->rho[i] / m;
+    for (int k = 0; k < 6; k++) sigma[k] = -cvir[i][k] * vinv;
+    return true;
+  }
   if (p == ROCK || p == DP) {
     if (!rock || !rock->has_coefficients(t)) return false;
     rock->particle_stress(i, sigma);
@@ -217,6 +258,15 @@ void ComputeCDSPHAtom::compute_peratom()
   const int *crack = crack_index >= 0 ? atom->ivector[crack_index] : nullptr;
   const double *dmg = dmg_index >= 0 ? atom->dvector[dmg_index] : nullptr;
   const bool d3 = domain->dimension == 3;
+  if (contact) {
+    cvir = contact->contact_virial();
+    if (!cvir || contact->contact_virial_step() != update->ntimestep)
+      error->all(FLERR,
+                 "Compute cdsph/atom {}: the DP contact stress is that of a force call, and "
+                 "there was none on step {} (use the compute during or after a run, or 'dp "
+                 "frozen')",
+                 id, update->ntimestep);
+  }
 
   for (int i = 0; i < nlocal; i++) {
     double *out = ncol == 1 ? &vector_atom[i] : array_atom[i];

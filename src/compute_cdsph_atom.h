@@ -35,6 +35,10 @@ class ComputeCDSPHAtom : public Compute {
   int warned;
   class PairSPHRockDamage *rock;
   class PairSPHFluidLJ *water;
+  int dp_mode;          // DP_CONTACT: a DP's stress from its contacts; DP_FROZEN: at its crack
+  int dp_mode_given;    // 1: set by the keyword, 0: the default (contact where in use)
+  class PairSPHDPContact *contact;    // pair sph/dp-contact (also a hybrid sub-style), dp contact
+  double **cvir;                      // its per-atom contact virial on this step
 
   bool state_of(int i, double *sigma);
 };

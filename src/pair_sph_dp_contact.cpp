@@ -51,8 +51,10 @@ using namespace CDSPH;
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
     Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
     phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
+    virial_wanted(0), cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr),
     dt_limit({0.0, 0.0, ""})
 {
+  comm_reverse = 6;    // contact_virial()
   single_enable = 0;
   restartinfo = 1;
   no_virial_fdotr_compute = 1;
@@ -71,6 +73,7 @@ PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
 PairSPHDPContact::~PairSPHDPContact()
 {
   if (copymode) return;
+  memory->destroy(cvir);
   if (!fix_history)
     modify->delete_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me));
   else
@@ -112,6 +115,21 @@ void PairSPHDPContact::compute(int eflag, int vflag)
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firstshear = fix_history->firstvalue;
+
+  // the contact virial for compute cdsph/atom, local and ghost rows
+  double **cv = nullptr;
+  if (virial_wanted) {
+    const int nall = nlocal + atom->nghost;
+    if (atom->nmax > cvir_max) {
+      cvir_max = atom->nmax;
+      memory->destroy(cvir);
+      memory->create(cvir, cvir_max, 6, "pair:cvir");
+    }
+    if (nall > 0) memset(&cvir[0][0], 0, sizeof(double) * 6 * nall);
+    cv = cvir;
+    cvir_step = update->ntimestep;
+    cvir_summed = 0;
+  }
 
   int touching = 0;
   for (int ii = 0; ii < inum; ii++) {
@@ -199,9 +217,41 @@ void PairSPHDPContact::compute(int eflag, int vflag)
         const double evdwl = eflag ? 0.5 * k_n * un * un : 0.0;    // normal spring energy
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
       }
+      if (cv) {
+        const double w[6] = {0.5 * dx * fx, 0.5 * dy * fy, 0.5 * dz * fz,
+                             0.5 * dx * fy, 0.5 * dx * fz, 0.5 * dy * fz};
+        for (int k = 0; k < 6; k++) cv[i][k] += w[k];
+        if (newton_pair || j < nlocal)
+          for (int k = 0; k < 6; k++) cv[j][k] += w[k];
+      }
     }
   }
   ncontact = touching;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double **PairSPHDPContact::contact_virial()
+{
+  if (!cvir || cvir_step < 0) return nullptr;
+  if (!cvir_summed && force->newton_pair) comm->reverse_comm(this);
+  cvir_summed = 1;
+  return cvir;
+}
+
+int PairSPHDPContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 6; k++) buf[m++] = cvir[i][k];
+  return m;
+}
+
+void PairSPHDPContact::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < 6; k++) cvir[list[i]][k] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -461,5 +511,5 @@ void *PairSPHDPContact::extract(const char *str, int &dim)
 
 double PairSPHDPContact::memory_usage()
 {
-  return 0.0;
+  return (double) cvir_max * 6 * sizeof(double);
 }

@@ -34,6 +34,16 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   void read_restart_settings(FILE *) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  // the per-atom virial of the contacts (6: xx yy zz xy xz yz, half of r_ij f_ij per contact
+  // and particle, N m per m of depth in 2D) of the last force call, for compute cdsph/atom's DP
+  // stress: kept from the next force call on once wanted; contact_virial() sums the ghosts'
+  // parts onto their owners (once per force call) and is null before the first force call
+  void want_contact_virial() { virial_wanted = 1; }
+  double **contact_virial();
+  bigint contact_virial_step() const { return cvir_step; }
 
   // CDSPH::PhysicsStyle: no sound speed of its own; the contact spring's time step
   double sound_speed(int, int) const override { return 0.0; }
@@ -49,7 +59,12 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   int size_history;
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
-  double ncontact;    // contacts touching on this rank at the last compute
+  double ncontact;      // contacts touching on this rank at the last compute
+  int virial_wanted;    // 1: accumulate cvir in compute()
+  int cvir_max;         // rows allocated in cvir
+  int cvir_summed;      // 1: the ghosts' parts are on their owners
+  bigint cvir_step;     // the step of the force call cvir holds (-1: none)
+  double **cvir;        // per-atom contact virial, local and ghost
 
   void allocate();
   // pairs that can touch: anything with a DP, and rock on boundary particles with 'walls yes'
