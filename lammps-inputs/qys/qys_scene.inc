@@ -2,7 +2,19 @@
 # Each qys_<side>_<dip>.in sets `side` (roof, bottom, left, right) and `dip` (deg) and includes this.
 #   mpirun -np N lmp -in qys_bottom_60.in [-var dx 1.0] [-var t_end 2.0] [-var out qys_bottom_60]
 #        [-var t_dump 0.25] [-var seed 20151] [-var dx_fine D [-var margin 12] [-var shell 6]]
-#        [-var faces split|full]
+#        [-var faces split|full] [-var excavation sudden|insitu|gradual [-var t_release T]]
+#        [-var cave sealed|head [-var c0w C]]
+# Excavation (issue 17; docs/qys.md#excavation-and-cave-water-options-issue-17):
+#   sudden (default): the tunnel is deleted at t = 0, after the in-situ phase (fix cdsph/eps).
+#   insitu: the tunnel is deleted before the in-situ phase, so the stress balances with it open
+#     (the paper's likely procedure, the issue's intended default); at t = 0 only the strengths
+#     switch on.
+#   gradual: deleted at t = 0 and its forces on the remaining rock applied in its place,
+#     ramped down as (1 - lambda), lambda = min(t/T, 1), T = t_release s (qys_gradual.inc).
+# Cave water: sealed (default): the cave keeps the squeeze of the in-situ phase (0.33 MPa at
+#   c0 250 m/s); head: at the end of the in-situ phase the water is reset to the aquifer head
+#   p_cave, hydrostatic about the cave centre (qys_cave_head.inc). The defaults are today's
+#   behaviour bit for bit (the 20 scenarios' tables in docs/qys.md were made with them).
 # Several resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/4 <= D < dx) puts particles of
 # spacing D in two square windows, around the tunnel and around the cave, each margin (12 m, two
 # cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside; for
@@ -104,6 +116,18 @@ variable        margin index 12.0
 variable        shell index 6.0                   # width of the 2 dx_fine shell when dx_fine < dx/2
 variable        faces index split                 # split (corners removed, each face spans L) or
                                                   # full (each face spans L + 2 pt, area L + 2 pt)
+variable        excavation index sudden           # insitu, sudden or gradual (header; docs/qys.md)
+variable        cave index sealed                 # sealed or head (header; docs/qys.md)
+if "${excavation} != insitu && ${excavation} != sudden && ${excavation} != gradual" then &
+  "print 'QYS deck: excavation must be insitu, sudden or gradual, got ${excavation}'" "quit 1"
+if "${cave} != sealed && ${cave} != head" then "print 'QYS deck: cave must be sealed or head, got ${cave}'" "quit 1"
+if "$(is_defined(variable,t_release)) == 1 && ${excavation} != gradual" then &
+  "print 'QYS deck: t_release is the release time of -var excavation gradual, not of excavation ${excavation}'" "quit 1"
+if "${excavation} == gradual && $(is_defined(variable,t_release)) == 0" then &
+  "print 'QYS deck: excavation gradual needs -var t_release T, the release time in s (T > 0)'" "quit 1"
+variable        t_release index 0                 # gradual: release time T (s), lambda = min(t/T, 1)
+if "${excavation} == gradual && ${t_release} <= 0" then &
+  "print 'QYS deck: t_release must be > 0 s, got ${t_release}'" "quit 1"
 if "${faces} != split && ${faces} != full" then "print 'QYS deck: faces must be split or full, got ${faces}'" "quit 1"
 if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.25*v_dx))" then &
   "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/4, dx) = [$(0.25*v_dx), ${dx})'" "quit 1"
@@ -221,6 +245,7 @@ fix             frac rock cdsph/fracture strength 1 ${c1} ${phi1} ${sigt1} &
                 strength 2 ${c2} ${phi2} ${sigt2} ${coarse_strength} weibull ${m_weibull} ${seed} smooth yes switch off
 
 # ------------------------------------------------------------------ (1) in-situ stress
+if "${excavation} == insitu" then "include qys_dig.inc"
 # servo gain (m/s per unit relative stress error) and top speed, drag relaxation time tau
 variable        gain index 2.0
 variable        vmax index 0.5
@@ -259,15 +284,15 @@ unfix           bout
 unfix           drag
 print           "QYS in-situ stress phase ended at t = $(time:%.4f) s: top $(f_ltop[1]:%.4g) Pa, right $(f_lrgt[1]:%.4g) Pa, bottom $(f_lbot:%.4g) Pa, left $(f_llft:%.4g) Pa; cracks during the in-situ phase: $(f_frac)"
 
+if "${cave} == head" then "include qys_cave_head.inc"
+
 # ------------------------------------------------------------------ (2) strengths on, time 0
+if "${excavation} == gradual" then "reset_timestep 0 time 0.0" "include qys_gradual.inc"
 fix_modify      frac switch on
 reset_timestep  0 time 0.0
 
 # ------------------------------------------------------------------ (3) excavation
-region          arch block INF INF ${ys} INF INF INF units box
-fix             dig1 rock cdsph/eps delete polygon 4 $(v_xt-5) ${yf} $(v_xt+5) ${yf} &
-                $(v_xt+5) ${ys} $(v_xt-5) ${ys}
-fix             dig2 rock cdsph/eps delete disc ${xt} ${ys} 5.0 region arch
+if "${excavation} == sudden" then "include qys_dig.inc"
 
 # monitors
 compute         rh all property/atom rho

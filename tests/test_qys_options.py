@@ -1,0 +1,132 @@
+"""Issue 17, items 1 and 2: the QYS scene's excavation (-var excavation insitu|sudden|gradual,
+-var t_release) and cave water (-var cave sealed|head) options (lammps-inputs/qys/qys_scene.inc,
+docs/qys.md#excavation-and-cave-water-options-issue-17). The sealed cave's pressure at the end of
+the in-situ phase against the closed form of a fluid-filled cavity in a plane-strain elastic
+medium; the options' bad values refused by name; each option does what it says on short runs."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from cdsph import io
+
+from conftest import ROOT, run_lmp
+
+QYS = ROOT / "lammps-inputs" / "qys"
+G = 9.81
+
+
+def sealed_cave_pressure(p0, c0, sv, sh, E, nu, rho0=1000.0):
+    """p = (p0 + a 2 (1 - nu) S)/(1 + a), S = (sv + sh)/2, a = 2 rho0 c0^2 (1 + nu)/E: a cavity
+    sealed with fluid at p0 while the far field goes from 0 to (sv, sh) (docs/qys.md; the same
+    function as bench/qys_options.py)."""
+    a = 2.0 * rho0 * c0 ** 2 * (1.0 + nu) / E
+    return (p0 + a * 2.0 * (1.0 - nu) * 0.5 * (sv + sh)) / (1.0 + a)
+
+
+def test_closed_form_limits():
+    """A fluid with no stiffness keeps p0; a rigid one (a -> inf) keeps the hole at its
+    stress-free size, which takes p = 2 (1 - nu) S on its wall (more than S: intact rock under
+    S would have shrunk the hole by S (1 + nu)(1 - 2 nu) R / E)."""
+    S = 7.5e6
+    assert sealed_cave_pressure(0.12e6, 0.0, 10e6, 5e6, 12e9, 0.25) == pytest.approx(0.12e6)
+    assert sealed_cave_pressure(0.12e6, 1e6, 10e6, 5e6, 12e9, 0.25) == pytest.approx(
+        2 * 0.75 * S, rel=1e-4)
+
+
+@pytest.mark.parametrize("c0", [250.0, 1480.0])
+def test_sealed_cave_pressure_matches_the_closed_form(tmp_path, c0):
+    """qys_roof_0 at dx 1 m, the bedding given the matrix's moduli (one material, as the closed
+    form): the cave pressure at the end of the in-situ phase (the .dat's t = 0 row) within 15% of
+    the closed form with E 12 GPa, nu 0.25, sv = 10 MPa plus the rock's weight down to the cave
+    centre (y = 47.5 m), sh = 5 MPa, p0 = 0.12 MPa. Measured +8.9% (0.292 against 0.268 MPa) at
+    250 m/s and +2.5% (3.83 against 3.74 MPa) at 1480 m/s (bench/qys_options.py cave)."""
+    out = tmp_path / "cave"
+    run_lmp(QYS / "qys_roof_0.in", tmp_path,
+            {"dx": 1.0, "t_end": 0.0025, "t_dump": 0, "c0w": c0, "E2": 12.0e9, "nu2": 0.25,
+             "out": out}, cwd=QYS)
+    tab = io.read_dat(f"{out}.dat")
+    assert tab["time"][0] == 0.0
+    sv = 10.0e6 + 2500.0 * G * (70.0 - 47.5)
+    expect = sealed_cave_pressure(0.12e6, c0, sv, 5.0e6, 12.0e9, 0.25)
+    assert abs(tab["cave_p"][0] / expect - 1) < 0.15, (tab["cave_p"][0], expect)
+
+
+@pytest.mark.parametrize("extra,expected", [
+    ({"excavation": "foo"}, "excavation must be insitu, sudden or gradual, got foo"),
+    ({"cave": "wet"}, "cave must be sealed or head, got wet"),
+    ({"t_release": 0.1}, "t_release is the release time of -var excavation gradual, not of "
+                         "excavation sudden"),
+    ({"excavation": "insitu", "t_release": 0.1}, "not of excavation insitu"),
+    ({"excavation": "gradual"}, "excavation gradual needs -var t_release T"),
+    ({"excavation": "gradual", "t_release": -0.1}, "t_release must be > 0 s, got -0.1"),
+    ({"excavation": "gradual", "t_release": 0}, "t_release must be > 0 s, got 0"),
+])
+def test_bad_options_are_refused_by_name(tmp_path, extra, expected):
+    """The deck stops (quit 1, before the box exists) and names the variable and what it
+    expected."""
+    p = run_lmp(QYS / "qys_scene.inc", tmp_path, {"side": "roof", "dip": 0, **extra,
+                                                  "out": tmp_path / "x"}, cwd=QYS, check=False)
+    assert p.returncode != 0 and expected in p.stdout, p.stdout[-800:]
+    assert "Created" not in p.stdout            # refused before any particle is made
+
+
+def eps_times(log):
+    """{fix ID: the time at which fix cdsph/eps acted} from its log lines."""
+    pat = re.compile(r"fix cdsph/eps (\S+) \(\w+, R_s = [^)]*\) at t = (\S+) s: \d+ particles")
+    return {m.group(1): float(m.group(2)) for m in pat.finditer(log)}
+
+
+@pytest.fixture(scope="module")
+def short(tmp_path_factory):
+    """qys_roof_0 at dx 2 m, balanced (t_balance 1 s: the servos stop first), then 0.02 s of
+    excavation with each option; {name: (screen output, .dat table)}."""
+    d = tmp_path_factory.mktemp("options")
+    runs = {"sudden": {}, "insitu": {"excavation": "insitu"},
+            "gradual": {"excavation": "gradual", "t_release": 1.0},
+            "head": {"cave": "head"}}
+    out = {}
+    for name, extra in runs.items():
+        o = d / name
+        p = run_lmp(QYS / "qys_roof_0.in", d / f"log_{name}",
+                    {"dx": 2.0, "t_end": 0.02, "t_dump": 0, "dt_out": 1.0e-3, "out": o, **extra},
+                    cwd=QYS)
+        out[name] = (p.stdout, io.read_dat(f"{o}.dat"))
+    return out
+
+
+def test_insitu_deletes_the_tunnel_before_the_in_situ_phase(short):
+    """insitu: the tunnel's particles go at the setup of the in-situ run (before its end line),
+    sudden: after it; the same particles either way."""
+    for name, before in (("insitu", True), ("sudden", False)):
+        log = short[name][0]
+        end = log.index("QYS in-situ stress phase ended")
+        dig = log.index("fix cdsph/eps dig1")
+        assert (dig < end) == before, name
+    n = {k: re.findall(r"fix cdsph/eps dig\d \(delete[^:]*: (\d+) particles", short[k][0])
+         for k in ("insitu", "sudden", "gradual")}
+    assert n["insitu"] == n["sudden"] == n["gradual"] and len(n["sudden"]) == 2
+
+
+def test_gradual_release_starts_from_the_balanced_state(short):
+    """gradual with T = 1 s: over the first 0.02 s (lambda <= 0.02) the measuring point moves a
+    small fraction of what the sudden excavation gives it, and the tunnel is deleted at t = 0."""
+    assert eps_times(short["gradual"][0])["dig1"] == 0.0
+    d_sud = short["sudden"][1]["disp"][-1]
+    d_grad = short["gradual"][1]["disp"][-1]
+    assert d_sud > 1e-3
+    assert d_grad < 0.1 * d_sud, (d_grad, d_sud)
+
+
+def test_head_resets_the_cave_to_the_aquifer_head(short):
+    """cave head: at t = 0 the cave water's mean pressure is the 0.12 MPa head (within 10%: the
+    mean of the hydrostatic profile over the particles inside the cave's circle), while the
+    sealed cave holds the squeeze of the in-situ phase (more than 0.2 MPa)."""
+    p_head = short["head"][1]["cave_p"][0]
+    p_sealed = short["sudden"][1]["cave_p"][0]
+    assert abs(p_head / 0.12e6 - 1) < 0.10, p_head
+    assert p_sealed > 0.2e6, p_sealed
+    assert np.all(np.isfinite(short["head"][1]["cave_p"]))
