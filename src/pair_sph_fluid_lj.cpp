@@ -77,6 +77,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   noslip = 1;
   ip_mode = 1;
   dp_mode = DP_REPULSION;
+  dprange = 1.0;
   rho0_index = -1;
   rho0 = c0 = B = mu = nullptr;
   typeset = nullptr;
@@ -400,6 +401,7 @@ struct PairSPHFluidLJ::Loop {
   PairAcc *acc;
   double **wvel, **xsph, **r0sq, **chi;
   double xsph_eps, gx, gy, gz;
+  double dpr2;    // (dprange)^2: the water-DP range r0^2 x dpr2 (1: the pair's r0, bit for bit)
   int xs, noslip, newton_pair, nlocal;
 };
 
@@ -415,6 +417,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   L.r0sq = this->r0sq;
   L.chi = this->chi;
   L.xsph_eps = this->xsph_eps;
+  L.dpr2 = dprange * dprange;
   L.xs = xsph_eps > 0.0;
   L.noslip = this->noslip;
   L.newton_pair = force->newton_pair;
@@ -503,7 +506,8 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 
 /* ----------------------------------------------------------------------
    water-DP (paper Eq. 18): the water particle's acceleration chi [(r0/r)^12 - (r0/r)^4] x / r^2
-   for r < r0, equal and opposite force on the DP; nothing else
+   for r < r0, equal and opposite force on the DP; nothing else. With 'dprange F' the range is
+   F r0 (F = 1: exactly the pair's r0, since r0^2 x 1.0 is r0^2)
 ------------------------------------------------------------------------- */
 
 template <int DIM>
@@ -511,9 +515,10 @@ inline void PairSPHFluidLJ::repel_pair(const Loop &L, WaterI &I, int i, int j, c
                                        double rsq)
 {
   const int it = I.type, jt = L.pk[j].type;
-  if (!(rsq < L.r0sq[it][jt] && rsq > 0.0)) return;
+  const double r0sq_dp = L.r0sq[it][jt] * L.dpr2;
+  if (!(rsq < r0sq_dp && rsq > 0.0)) return;
   const double fw =
-      eq18_repulsion(L.r0sq[it][jt], rsq, ((I.role == WATER_R) ? I.m : L.pk[j].m) * L.chi[it][jt]);
+      eq18_repulsion(r0sq_dp, rsq, ((I.role == WATER_R) ? I.m : L.pk[j].m) * L.chi[it][jt]);
   I.fx += fw * d[0] / I.m;    // the loop multiplies fx by m_i
   I.fy += fw * d[1] / I.m;
   I.fz += fw * d[2] / I.m;
@@ -685,7 +690,8 @@ void PairSPHFluidLJ::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sph/fluid-lj [kernel cubic|wendland] [delta D] [hydro yes|no] [xsph eps]
-                           [gravity fix|none|gx gy gz] [wall noslip|freeslip]
+                           [gravity fix|none|gx gy gz] [wall noslip|freeslip] [ip pressure|none]
+                           [dp repulsion|pressure|none] [dprange F]
 ------------------------------------------------------------------------- */
 
 void PairSPHFluidLJ::settings(int narg, char **arg)
@@ -697,6 +703,7 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
   noslip = 1;
   ip_mode = 1;
   dp_mode = DP_REPULSION;
+  dprange = 1.0;
   gravity_mode = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -781,10 +788,19 @@ void PairSPHFluidLJ::settings(int narg, char **arg)
             "Pair style sph/fluid-lj dp: expected 'repulsion', 'pressure' or 'none', got '{}'",
             arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "dprange") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/fluid-lj dprange", error);
+      dprange = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(dprange > 0.0 && dprange <= 1.0))
+        error->all(FLERR,
+                   "Pair style sph/fluid-lj dprange: expected a factor in (0,1] on the water-DP "
+                   "repulsion range r0 (1: r0 itself), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR,
                  "Pair style sph/fluid-lj: unknown keyword '{}', expected kernel, delta, hydro, "
-                 "xsph, gravity, wall, ip or dp",
+                 "xsph, gravity, wall, ip, dp or dprange",
                  arg[iarg]);
   }
 }
@@ -964,6 +980,8 @@ void PairSPHFluidLJ::init_style()
         xsph_eps, noslip ? "no-slip" : "free-slip", ip_mode ? "pressure" : "none",
         dp_mode == DP_PRESSURE ? "pressure" : (dp_mode == DP_REPULSION ? "repulsion" : "none"),
         gsource, WATER_COURANT, dtmax);
+    if (dprange != 1.0)
+      utils::logmesg(lmp, "  sph/fluid-lj: water-DP repulsion range {} r0\n", dprange);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/fluid-lj: timestep {} s exceeds the Courant limit {} h/c0 = "
@@ -1181,18 +1199,26 @@ double PairSPHFluidLJ::init_one(int i, int j)
 
 void PairSPHFluidLJ::write_restart_settings(FILE *fp)
 {
-  double s[11] = {(double) kernel,  delta,           (double) hydro_flag,
-                  xsph_eps,         (double) noslip, (double) gravity_mode,
-                  gexp[0],          gexp[1],         gexp[2],
-                  (double) ip_mode, (double) dp_mode};
-  fwrite(s, sizeof(double), 11, fp);
+  double s[12] = {(double) kernel,
+                  delta,
+                  (double) hydro_flag,
+                  xsph_eps,
+                  (double) noslip,
+                  (double) gravity_mode,
+                  gexp[0],
+                  gexp[1],
+                  gexp[2],
+                  (double) ip_mode,
+                  (double) dp_mode,
+                  dprange};
+  fwrite(s, sizeof(double), 12, fp);
 }
 
 void PairSPHFluidLJ::read_restart_settings(FILE *fp)
 {
-  double s[11];
-  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 11, fp, nullptr, error);
-  MPI_Bcast(s, 11, MPI_DOUBLE, 0, world);
+  double s[12];
+  if (comm->me == 0) utils::sfread(FLERR, s, sizeof(double), 12, fp, nullptr, error);
+  MPI_Bcast(s, 12, MPI_DOUBLE, 0, world);
   kernel = (int) s[0];
   delta = s[1];
   hydro_flag = (int) s[2];
@@ -1204,6 +1230,7 @@ void PairSPHFluidLJ::read_restart_settings(FILE *fp)
   gexp[2] = s[8];
   ip_mode = (int) s[9];
   dp_mode = (int) s[10];
+  dprange = s[11];
 }
 
 void PairSPHFluidLJ::write_restart(FILE *fp)

@@ -61,6 +61,7 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   int noslip;          // walls: no-slip (1) or free-slip (0) for the laminar viscosity
   int ip_mode;         // water-IP coupling: 0 none, 1 pressure (Eqs. 16-17)
   int dp_mode;         // water-DP coupling: 0 none, 1 repulsion (Eq. 18), 2 pressure + repulsion
+  double dprange;      // water-DP repulsion range as a fraction of the pair's r0 (default 1)
 
   // per type
   double *rho0, *c0, *B, *mu;

@@ -121,7 +121,7 @@ ROCK = [
 FS = "pair_style sph/fluid-lj "
 FC = "pair_style sph/fluid-lj\npair_coeff * * "
 FLUID_UNKNOWN = ("Pair style sph/fluid-lj: unknown keyword '{}', expected kernel, delta, hydro, "
-                 "xsph, gravity, wall, ip or dp")
+                 "xsph, gravity, wall, ip, dp or dprange")
 FLUID = [
     (FS + "kernel", missing("pair_style sph/fluid-lj kernel")),
     (FS + "hydro", missing("pair_style sph/fluid-lj hydro")),

@@ -320,7 +320,7 @@ BASE = error_box(2)
      "Pair style sph/fluid-lj delta: expected a coefficient in [0,1]"),
     ("pair_style sph/fluid-lj delta", "Illegal pair_style sph/fluid-lj delta command: missing argument"),
     ("pair_style sph/fluid-lj damping 1",
-     "Pair style sph/fluid-lj: unknown keyword 'damping', expected kernel, delta, hydro, xsph, gravity, wall, ip or dp"),
+     "Pair style sph/fluid-lj: unknown keyword 'damping', expected kernel, delta, hydro, xsph, gravity, wall, ip, dp or dprange"),
     ("pair_style sph/fluid-lj ip glue", "Pair style sph/fluid-lj ip: expected 'pressure' or 'none', got 'glue'"),
     ("pair_style sph/fluid-lj dp soft",
      "Pair style sph/fluid-lj dp: expected 'repulsion', 'pressure' or 'none', got 'soft'"),
