@@ -195,3 +195,30 @@ def eps_area(kind: str, p, rs: float) -> float:
     if kind == "layers":
         return p[2] / p[1]
     raise ValueError(kind)
+
+
+@dataclass
+class SlotFlow:
+    """Flow through the slot of crack_slot.in over a window [t0, t1]: q the mean rate from the
+    passed volume (its least-squares slope, m^2/s), q_slot the mean of the in-slot flux column,
+    q_orifice the mean inviscid estimate w sqrt(2 g head) and passed the volume at t1 (m^2)."""
+    q: float
+    q_slot: float
+    q_orifice: float
+    passed: float
+
+    @property
+    def ratio(self) -> float:
+        """measured / orifice estimate (nan for a closed slot)"""
+        return self.q / self.q_orifice if self.q_orifice > 0 else float("nan")
+
+
+def slot_flow(tab: io.Table, t0: float = 0.1, t1: float | None = None) -> SlotFlow:
+    """The mean flow of a crack_slot.in table (columns time V_passed q_slot head q_orifice)
+    between t0 (after the start-up: the slot fills in about 0.05 s) and t1 (default the end)."""
+    t = tab["time"]
+    t1 = t[-1] if t1 is None else t1
+    sel = (t >= t0) & (t <= t1)
+    q = float(np.polyfit(t[sel], tab["V_passed"][sel], 1)[0]) if sel.sum() > 1 else 0.0
+    return SlotFlow(q, float(tab["q_slot"][sel].mean()), float(tab["q_orifice"][sel].mean()),
+                    float(tab["V_passed"][sel][-1]))
