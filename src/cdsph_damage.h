@@ -27,6 +27,19 @@
    carries its whole stress, at a free surface (s1 = 0) nothing. (Scaling the deviator at
    constant pressure instead turns a free-surface particle's axial load into a lateral push:
    0.14 of the axial stress in the UCS sample, which blew the surface apart at 2-5 m/s.)
+
+   'residual incremental' (fix cdsph/fracture): r above is a function of the effective stress,
+   not a potential of the strain (bench/residual_energy.py: a crack that opens in tension and
+   closes again gets r back without the work, so the energy account cannot close). With this
+   option the broken part has a state of its own: the effective stress minus the part of it
+   the crack has taken, Delta (per atom, d2_dres), R = r(c - Delta), and after each force call
+   Delta = c - R (residual_return). So the opening of a crack goes into Delta, not into what the
+   residual carries when it closes; the return's plastic work V D R : C^-1 (c - Delta_old - R)
+   (backward Euler) is the friction (and opening) dissipation of the broken part, counted.
+   (psi(c - Delta_old) - psi(R) instead would add half the square of each step's increment, which
+   is not small for a broken particle's noisy strain rate: in ucs_progressive.in at dx 4 mm it
+   claimed 84 J/m against the 10.6 J/m the platens paid.) Delta turns with the particle's spin
+   as S does (pair sph/rock-damage's stress_rates()).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_CDSPH_DAMAGE_H
@@ -93,6 +106,17 @@ namespace CDSPH {
       for (int q = 0; q < 6; q++) res[q] = rm[q];
   }
 
+  // a : C^-1 b of two stresses (6 components) for isotropic elasticity: dev a : dev b / 2G +
+  // p_a p_b / K with p = -tr/3
+  inline double compliance_product(const double *a, const double *b, double G, double K)
+  {
+    const double pa = -(a[0] + a[1] + a[2]) / 3.0, pb = -(b[0] + b[1] + b[2]) / 3.0;
+    double dd = 0.0;
+    for (int k = 0; k < 3; k++) dd += (a[k] + pa) * (b[k] + pb);
+    for (int k = 3; k < 6; k++) dd += 2.0 * a[k] * b[k];
+    return dd / (2.0 * G) + pa * pb / K;
+  }
+
   // the damage model's free energy per unit volume, (1 - D) psi(c) + D psi(r) (psi: the elastic
   // energy density, r the residual of c from damaged_stress): what a damaged particle stores,
   // the rock pair style's energy
@@ -111,6 +135,35 @@ namespace CDSPH {
     double out[6], r[6];
     damaged_stress(c, 1.0, N, out, r);
     return (elastic_energy_density(c, G, K) - elastic_energy_density(r, G, K)) * dD;
+  }
+
+  // nominal stress with the residual of its own state (residual incremental): (1 - D) c + D R,
+  // R = r(c - delta), also returned in res if asked for
+  inline void damaged_stress_state(const double *c, const double *delta, double D, double N,
+                                   double *out, double *res = nullptr)
+  {
+    double t[6], r[6], tmp[6];
+    for (int k = 0; k < 6; k++) t[k] = c[k] - delta[k];
+    damaged_stress(t, 1.0, N, tmp, r);
+    for (int k = 0; k < 6; k++) out[k] = (1.0 - D) * c[k] + D * r[k];
+    if (res)
+      for (int k = 0; k < 6; k++) res[k] = r[k];
+  }
+
+  // the return of the broken part's state after a force call: R = r(c - delta), delta = c - R;
+  // returns the energy per unit volume of the broken part the return removes,
+  // psi(c - delta) - psi(R) (>= 0 where r lowers the energy), and R in res
+  inline double residual_return(const double *c, double *delta, double N, double G, double K,
+                                double *res)
+  {
+    double t[6], tmp[6];
+    for (int k = 0; k < 6; k++) t[k] = c[k] - delta[k];
+    damaged_stress(t, 1.0, N, tmp, res);
+    for (int k = 0; k < 6; k++) delta[k] = c[k] - res[k];
+    // the plastic work of the return, R : C^-1 (t - R) (backward Euler)
+    double d[6];
+    for (int k = 0; k < 6; k++) d[k] = t[k] - res[k];
+    return compliance_product(res, d, G, K);
   }
 
 }    // namespace CDSPH

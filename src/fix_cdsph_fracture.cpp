@@ -63,7 +63,7 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), strength_on(1), smooth(0), rock(nullptr), weibull_flag(0), seed(0),
     wm(0.0), vref(0.0), softening(0), band(1.0), open_dp(-1), open_to_dp(0), phase_index(-1),
     crack_index(-1), wfac_index(-1), s_index(-1), dmg_index(-1), kappa_index(-1), gdiss_index(-1),
-    nbroken(0), dissipated(0.0), nsnap(0)
+    residual_state(0), dres_index(-1), friction(0.0), nbroken(0), dissipated(0.0), nsnap(0)
 {
   const int n = atom->ntypes;
   memory->create(typeset, n + 1, "cdsph/fracture:typeset");
@@ -180,12 +180,12 @@ FixCDSPHFracture::FixCDSPHFracture(LAMMPS *lmp, int narg, char **arg) :
                mode_given ? " (mode brittle given)" : ": add 'mode softening'");
 
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   scalar_flag = 1;
   global_freq = 1;
   extvector = 0;
   extscalar = 0;
-  comm_forward = 3;
+  comm_forward = residual_state ? 9 : 3;
 }
 
 /* ----------------------------------------------------------------------
@@ -217,7 +217,7 @@ int FixCDSPHFracture::softening_keyword(int iarg, int narg, char **arg, int &mod
                  arg[iarg + 1]);
     return 1;
   };
-  if (!strcmp(kw, "band") || !strcmp(kw, "open")) softening_only = kw;
+  if (!strcmp(kw, "band") || !strcmp(kw, "open") || !strcmp(kw, "residual")) softening_only = kw;
   if (strcmp(kw, "vref") == 0) {
     vref = positive("the Weibull reference volume", " (m^3; m^2 per unit thickness in 2D)");
     return 2;
@@ -230,6 +230,9 @@ int FixCDSPHFracture::softening_keyword(int iarg, int narg, char **arg, int &mod
     return 2;
   } else if (strcmp(kw, "open") == 0) {
     open_dp = 1 - pick("dp", "ip");
+    return 2;
+  } else if (strcmp(kw, "residual") == 0) {
+    residual_state = pick("projection", "incremental");
     return 2;
   } else if (strcmp(kw, "energy") == 0) {
     if (iarg + 4 > narg)
@@ -260,7 +263,10 @@ FixCDSPHFracture::~FixCDSPHFracture()
   // the rock pair style may outlive this fix: it must not call a deleted damage model
   auto pair = force ? dynamic_cast<PairSPHRockDamage *>(force->pair_match("sph/rock-damage", 0, 0))
                     : nullptr;
-  if (pair && pair->get_damage_model() == this) pair->set_damage_model(nullptr);
+  if (pair && pair->get_damage_model() == this) {
+    pair->set_damage_model(nullptr);
+    pair->set_residual_state(-1);
+  }
   memory->destroy(typeset);
   memory->destroy(gf1);
   memory->destroy(gf2);
@@ -308,6 +314,17 @@ void FixCDSPHFracture::init()
                  "(strength and energy take per-type values)",
                  id);
     rock->set_damage_model(this);
+    dres_index = -1;
+    if (residual_state) {
+      int flag, cols;
+      dres_index = atom->find_custom("dres", flag, cols);
+      if (dres_index < 0 || flag != 1 || cols != 7)
+        error->all(FLERR,
+                   "Fix cdsph/fracture residual incremental: needs the per-atom array 'dres' of 7 "
+                   "columns: include lammps-inputs/cdsph_residual.inc after cdsph_state.inc");
+    }
+    rock->set_residual_state(dres_index);
+    comm_forward = residual_state ? 9 : 3;
     // an opened crack becomes a DP where something makes DPs interact (pair sph/dp-contact);
     // without it a DP would interact with nothing and its neighbours would lose its support
     const int contact = force->pair_match("sph/dp-contact", 0, 0) != nullptr;
@@ -463,8 +480,33 @@ void FixCDSPHFracture::update_damage()
   double *kappa = atom->dvector[kappa_index];
   double *gdiss = atom->dvector[gdiss_index];
   double **S = atom->darray[s_index];
+  double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
   const int *type = atom->type;
+  const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
+
+  // the particle's own effective stress c (6) and its volume
+  auto own_stress = [&](int i, double *c) {
+    const int t = type[i];
+    const double p = rock_pressure(rock->bulk_modulus(t), atom->rho[i], rock->reference_density(t));
+    for (int k = 0; k < 6; k++) c[k] = S[i][k] - (k < 3 ? p : 0.0);
+    return (atom->rmass ? atom->rmass[i] : atom->mass[t]) / atom->rho[i];
+  };
+
+  // residual incremental: the broken part's return on this call's stress (every step, whatever
+  // the criterion does). Not in a set-up call: it repeats the last step's stress (fix
+  // cdsph/integrate rewinds it), whose return is done, and a return on the rewound stress, equal
+  // to it only to rounding, would store that rounding in Delta (split runs would drift apart)
+  if (dres && update->setupflag == 0)
+    for (int i = 0; i < nlocal; i++) {
+      if (phase[i] != ROCK || !(dmg[i] > 0.0)) continue;
+      const int t = type[i];
+      double c[6], R[6];
+      const double vol = own_stress(i, c);
+      dres[i][6] += vol * dmg[i] *
+          residual_return(c, dres[i], rock->residual_friction(t), rock->shear_modulus(t),
+                          rock->bulk_modulus(t), R);
+    }
 
   if (strength_on && update->ntimestep % nevery == 0) {
     double **ssm = smooth ? rock->smoothed_stress() : nullptr;
@@ -483,13 +525,22 @@ void FixCDSPHFracture::update_damage()
         if (d > dmg[i]) {
           // the energy released at fixed strain (cdsph_damage.h), on the particle's own stress
           double c[6];
-          const double p =
-              rock_pressure(rock->bulk_modulus(t), atom->rho[i], rock->reference_density(t));
-          for (int k = 0; k < 6; k++) c[k] = S[i][k] - (k < 3 ? p : 0.0);
-          const double vol = (atom->rmass ? atom->rmass[i] : atom->mass[t]) / atom->rho[i];
-          gdiss[i] += vol *
-              damage_dissipation(c, d - dmg[i], rock->residual_friction(t), rock->shear_modulus(t),
-                                 rock->bulk_modulus(t));
+          const double vol = own_stress(i, c);
+          const double N = rock->residual_friction(t), G = rock->shear_modulus(t),
+                       K = rock->bulk_modulus(t);
+          if (dres) {
+            // the broken part's state starts from r(c) where damage begins
+            if (!(dmg[i] > 0.0)) {
+              double R[6];
+              for (int k = 0; k < 6; k++) dres[i][k] = 0.0;
+              residual_return(c, dres[i], N, G, K, R);
+            }
+            double cn[6], R[6];
+            damaged_stress_state(c, dres[i], 1.0, N, cn, R);
+            gdiss[i] += vol * (elastic_energy_density(c, G, K) - elastic_energy_density(R, G, K)) *
+                (d - dmg[i]);
+          } else
+            gdiss[i] += vol * damage_dissipation(c, d - dmg[i], N, G, K);
           dmg[i] = d;
         }
       }
@@ -551,6 +602,11 @@ void FixCDSPHFracture::account()
   nbroken = all[2];
   nsnap = all[3];
   MPI_Allreduce(&diss, &dissipated, 1, MPI_DOUBLE, MPI_SUM, world);
+  double fr = 0.0;
+  if (dres_index >= 0)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) fr += atom->darray[dres_index][i][6];
+  MPI_Allreduce(&fr, &friction, 1, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -569,7 +625,8 @@ double FixCDSPHFracture::compute_vector(int n)
 {
   if (n < 2) return (double) count[n];
   if (n == 2) return (double) nbroken;
-  return dissipated;
+  if (n == 3) return dissipated;
+  return friction;
 }
 
 double FixCDSPHFracture::compute_scalar()
@@ -587,6 +644,10 @@ int FixCDSPHFracture::pack_forward_comm(int n, int *list, double *buf, int, int 
     buf[m++] = phase[list[i]];
     buf[m++] = crack[list[i]];
     buf[m++] = dmg ? dmg[list[i]] : 0.0;
+    if (comm_forward == 9) {
+      const double *d = atom->darray[dres_index][list[i]];
+      for (int k = 0; k < 6; k++) buf[m++] = d[k];
+    }
   }
   return m;
 }
@@ -604,5 +665,9 @@ void FixCDSPHFracture::unpack_forward_comm(int n, int first, double *buf)
       dmg[i] = buf[m++];
     else
       m++;
+    if (comm_forward == 9) {
+      double *d = atom->darray[dres_index][i];
+      for (int k = 0; k < 6; k++) d[k] = buf[m++];
+    }
   }
 }

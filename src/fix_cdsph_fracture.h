@@ -53,7 +53,10 @@ class FixCDSPHFracture : public Fix, public CDSPH::DamageModel {
   double band;       // crack band width / particle spacing
   int open_dp;       // -1 auto (dp with pair sph/dp-contact, else ip), 0 ip, 1 dp
   int open_to_dp;    // what init() decided
-  std::string softening_only;    // a mode-softening keyword given (band, open)
+  int residual_state;    // 'residual incremental': the broken part's own state (cdsph_damage.h)
+  int dres_index;        // its per-atom d2_dres (Delta 6, dissipation 1)
+  double friction;       // the dissipation of its returns (J), summed
+  std::string softening_only;    // a mode-softening keyword given (band, open, residual)
   double *gf1, *gf2;             // per type fracture energy in tension and shear (J/m^2)
   int phase_index, crack_index, wfac_index, s_index, dmg_index, kappa_index, gdiss_index;
   bigint count[2];      // tensile, shear (cumulative over the run history)

@@ -345,6 +345,10 @@ void PairSPHRockDamage::stress_rates()
   double *drho = atom->drho;
   double **S = atom->darray[s_index];
   double **dS = atom->darray[ds_index];
+  const double *dmg = dmg_index >= 0 ? atom->dvector[dmg_index] : nullptr;
+  double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
+  const bool rotate_dres = dres && dmg && update->setupflag == 0;
+  const double dt = update->dt;
   for (int i = 0; i < nlocal; i++) {
     double *o = acc[i];
     for (int k = 0; k < 7; k++) ssm[i][k] = o[15 + k];
@@ -361,6 +365,13 @@ void PairSPHRockDamage::stress_rates()
       drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
     }
     jaumann_rate(L, S[i], G[type[i]], dS[i]);
+    // residual incremental: the crack's part Delta of the stress turns with the particle (its
+    // Jaumann rotation, no elastic part), as S does; not in a set-up force call
+    if (rotate_dres && dmg[i] > 0.0) {
+      double rot[6];
+      jaumann_rate(L, dres[i], 0.0, rot);
+      for (int k = 0; k < 6; k++) dres[i][k] += dt * rot[k];
+    }
   }
 }
 
@@ -379,6 +390,7 @@ void PairSPHRockDamage::pack_records()
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
   const double *dmg = dmg_index >= 0 ? atom->dvector[dmg_index] : nullptr;
+  double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
   const double art_eps_l = art_eps;
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
@@ -389,7 +401,10 @@ void PairSPHRockDamage::pack_records()
     const double *c = cauchy[i];
     const double D = dmg ? dmg[i] : 0.0;
     if (D > 0.0) {
-      damaged_stress(cauchy[i], D, nres[type[i]], cn, res);
+      if (dres)
+        damaged_stress_state(cauchy[i], dres[i], D, nres[type[i]], cn, res);
+      else
+        damaged_stress(cauchy[i], D, nres[type[i]], cn, res);
       c = cn;
     }
     double r6[6];

@@ -57,6 +57,9 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   // momentum equation (CDSPH::damaged_stress), keeping friction N of the type
   int damage_index() const { return dmg_index; }
   void set_residual_friction(int type, double N) { nres[type] = N; }
+  // 'residual incremental': the per-atom d2_dres (Delta, 6 columns, and the dissipation) of the
+  // broken part's own state (cdsph_damage.h); -1: the residual is r(c)
+  void set_residual_state(int index) { dres_index = index; }
   void set_damage_model(CDSPH::DamageModel *m) { damage_model = m; }
   CDSPH::DamageModel *get_damage_model() const { return damage_model; }
   void request_smoothed_stress() { smooth_wanted = 1; }
@@ -81,7 +84,10 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
     if (D > 0.0) {
       double c[6];
       for (int k = 0; k < 6; k++) c[k] = sigma[k];
-      CDSPH::damaged_stress(c, D, nres[t], sigma);
+      if (dres_index >= 0)
+        CDSPH::damaged_stress_state(c, atom->darray[dres_index][i], D, nres[t], sigma);
+      else
+        CDSPH::damaged_stress(c, D, nres[t], sigma);
     }
   }
 
@@ -100,6 +106,7 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   double w_self;                           // shape w(0)
 
   int phase_index, s_index, ds_index, dmg_index;
+  int dres_index = -1;                 // set_residual_state()
   int setup_checked = 0;               // setup()'s checks done
   std::vector<double> nres;            // per type: friction N of broken particles (damaged_stress)
   CDSPH::DamageModel *damage_model;    // fix cdsph/fracture mode softening, or nullptr

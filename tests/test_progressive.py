@@ -281,6 +281,46 @@ def test_softening_same_on_ranks_and_across_restart(tmp_path):
         assert ea != 0 and abs(eb / ea - 1) < 1e-9, col
 
 
+def test_incremental_residual_same_on_ranks_and_across_restart(tmp_path):
+    """'residual incremental' in compression, where the broken parts carry friction (the Weibull
+    sample at 0.5 m/s: damage from about step 2000, 3000 steps): its per-atom state d2_dres goes
+    with the atoms and into the restart file, so a run split at step 2500 by write_restart /
+    read_restart ends in the same state to 1e-9 of each field's scale (the dissipation included),
+    and 3 ranks to 1e-6 (the round-off of another summation order, amplified by the crack
+    cascade as in the tension test). Not bit for bit in compression, in either residual mode:
+    2.4e-12 of the velocity scale after 500 steps, 5.1e-12 with 'residual projection' on the
+    same deck. A likely cause, not isolated: the set-up call's stress is the last step's rewound
+    by fix cdsph/integrate, (S + dt/2 dS) - dt/2 dS, equal to it only to rounding."""
+    fix = ("fix frac sample cdsph/fracture strength 1 5.36647e6 45 2.46858e6 smooth no mode "
+           "softening energy 1 50 1e4 weibull 20 77 residual incremental")
+    old_fix = ("fix frac sample cdsph/fracture strength 1 5.36647e6 45 2.46858e6 smooth yes mode "
+               "softening energy 1 50 500 weibull 20 77")
+    dump = " d2_dres[1] d2_dres[2] d2_dres[7] "
+
+    def deck(text):
+        return (text.replace(old_fix, "include ../cdsph_residual.inc\n" + fix)
+                .replace("variable v_load index -0.05", "variable v_load index 0.5")
+                .replace("velocity 0 0.05 0", "velocity 0 -0.5 0")
+                .replace(" d_dmg d_kappa ", " d_dmg d_kappa" + dump))
+    for name, body in (("a", "run 3000"), ("c", "run 3000"),
+                       ("m", f"run 2500\nwrite_restart {tmp_path}/mid.restart")):
+        (tmp_path / f"{name}.in").write_text(deck(SPLIT.format(out=tmp_path, name=name, body=body)))
+    (tmp_path / "b.in").write_text(deck(RESUME.format(out=tmp_path, skin=0.3 * 1.2 * 0.004))
+                                   .replace("run 1500", "run 500"))    # 2500 + 500
+    run_lmp(tmp_path / "a.in", tmp_path / "ra")
+    run_lmp(tmp_path / "c.in", tmp_path / "rc", np=3)
+    run_lmp(tmp_path / "m.in", tmp_path / "rm")
+    run_lmp(tmp_path / "b.in", tmp_path / "rb")
+    a = io.read_dump(tmp_path / "a.dump")[-1]
+    assert (a["d_dmg"] > 0.1).sum() > 10 and a["d2_dres[7]"].sum() > 0    # softening, returning
+    for other, tol in (("c", 1e-6), ("b", 1e-9)):
+        o = io.read_dump(tmp_path / f"{other}.dump")[-1]
+        for col in ("x", "y", "vx", "vy", "d2_S[1]", "d_dmg", "d2_dres[1]", "d2_dres[2]",
+                    "d2_dres[7]"):
+            scale = max(np.abs(a[col]).max(), 1e-30)
+            assert np.abs(a[col] - o[col]).max() < tol * scale, (other, col)
+
+
 BAD = ROCK_BLOCK_2D + """
 pair_style sph/rock-damage
 pair_coeff * * 2500 1e9 0.25 0.02
@@ -316,6 +356,13 @@ pair_coeff * * 2500 1e9 0.25 0.02
      "drives the damage of pair sph/rock-damage"),
     ("strength 1 5e6 30 2e6 mode softening energy 1 50 500 open gap",
      "Fix cdsph/fracture open: expected dp or ip, got gap"),
+    ("strength 1 5e6 30 2e6 mode softening energy 1 50 500 residual plastic",
+     "Fix cdsph/fracture residual: expected projection or incremental, got plastic"),
+    ("strength 1 5e6 30 2e6 residual incremental",
+     "Fix cdsph/fracture residual: used by 'mode softening' only"),
+    ("strength 1 5e6 30 2e6 mode softening energy 1 50 500 residual incremental\nrun 0",
+     "Fix cdsph/fracture residual incremental: needs the per-atom array 'dres' of 7 columns: "
+     "include lammps-inputs/cdsph_residual.inc"),
 ])
 def test_bad_softening_input_gives_named_error(tmp_path, args, expected):
     assert_lammps_error(tmp_path, BAD.format(state=STATE) + f"fix frac all cdsph/fracture {args}",

@@ -371,6 +371,57 @@ TEST(Damage, BrokenParticleKeepsCompressionAndFriction)
   for (int k = 0; k < 6; k++) EXPECT_NEAR(out[k], held[k], 1e-6);
 }
 
+// the broken part of a particle (D = 1) driven along a strain loop that opens the crack in
+// tension and closes it under compression (principal strains on fixed axes, 4 x 20000 steps):
+// with 'residual incremental' (damaged_stress_state, residual_return) the work of the residual
+// stress equals its stored energy plus the returns' plastic work to 1e-3 of the work (the time
+// discretisation); the projection r(c) of the same loop creates energy (bench/residual_energy.py)
+TEST(Damage, IncrementalResidualClosesItsEnergyOnALoop)
+{
+  const double E = 5.74696e9, nu = 0.28, G = E / (2.0 * (1.0 + nu)),
+               K = E / (3.0 * (1.0 - 2.0 * nu)), lam = K - 2.0 * G / 3.0, N = 5.828427;
+  const double eps = 3.0e-3;
+  const double legs[5][3] = {{0.0, 0.0, 0.0},
+                             {0.0, -eps, 0.0},
+                             {0.4 * eps, -eps, 0.0},
+                             {0.4 * eps, 0.0, 0.0},
+                             {0.1 * eps, -eps, 0.0}};
+  auto stress = [&](const double *e, double *c) {
+    const double tr = e[0] + e[1] + e[2];
+    for (int k = 0; k < 3; k++) c[k] = lam * tr + 2.0 * G * e[k];
+    c[3] = c[4] = c[5] = 0.0;
+  };
+  double delta[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, R[6], Rold[6] = {0, 0, 0, 0, 0, 0};
+  double W = 0.0, Wp = 0.0, plastic = 0.0, e0[3] = {0.0, 0.0, 0.0};
+  double Pold[6] = {0, 0, 0, 0, 0, 0};
+  const int n = 20000;
+  for (int l = 0; l < 4; l++)
+    for (int s = 1; s <= n; s++) {
+      double e1[3], c[6], nom[6], P[6];
+      for (int k = 0; k < 3; k++) e1[k] = legs[l][k] + (legs[l + 1][k] - legs[l][k]) * s / n;
+      stress(e1, c);
+      plastic += residual_return(c, delta, N, G, K, R);
+      damaged_stress_state(c, delta, 1.0, N, nom, R);
+      damaged_stress(c, 1.0, N, P);
+      for (int k = 0; k < 3; k++) {
+        W += 0.5 * (R[k] + Rold[k]) * (e1[k] - e0[k]);
+        Wp += 0.5 * (P[k] + Pold[k]) * (e1[k] - e0[k]);
+      }
+      for (int k = 0; k < 6; k++) {
+        Rold[k] = R[k];
+        Pold[k] = P[k];
+      }
+      for (int k = 0; k < 3; k++) e0[k] = e1[k];
+    }
+  double c[6], P[6];
+  stress(e0, c);
+  damaged_stress(c, 1.0, N, P);
+  EXPECT_GT(plastic, 0.0);
+  EXPECT_NEAR(W, elastic_energy_density(R, G, K) + plastic, 1e-3 * W);
+  // the projection: its stored energy is not its work (on this loop 1.6e4 J/m^3 below it)
+  EXPECT_GT(std::fabs(elastic_energy_density(P, G, K) - Wp), 0.2 * Wp);
+}
+
 // a 1D spring-dashpot collision integrated with the contact sub-models (velocity Verlet, 2000
 // steps per contact) against the closed form of the damped oscillator: the largest overlap
 // v0/wd exp(-zeta w t*) sin(wd t*), t* = atan(sqrt(1 - zeta^2)/zeta)/wd; undamped, the contact
