@@ -46,7 +46,7 @@ def test_every_deck_runs_and_builds_its_geometry(tmp_path, name):
     assert abs(c["bedding"] / n_rock - 0.2) < 0.03, c
     tab = io.read_dat(f"{out}.dat")
     assert tab.names == ["time", "sigma_v", "sigma_h", "disp", "cracks_tensile", "cracks_shear",
-                         "cave_p", "cave_v"]
+                         "cave_p", "cave_v", "sigma_v_rock", "sigma_h_rock", "n_ip", "n_dp"]
     assert len(tab["time"]) >= 10
     for k in tab.names:
         assert np.all(np.isfinite(tab[k])), k

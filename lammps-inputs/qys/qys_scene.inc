@@ -22,7 +22,8 @@
 # most 2 (e.g. -var dx 0.8 -var dx_fine 0.2: 0.2 / 0.4 / 0.8 m). Types 1-3 (matrix, bedding,
 # water) are the windows', 4-5 (matrix, bedding) the outside's, 6-7 the shell's, each with its own
 # h and mass; the pairs across the bands are mixed (pair_coeff I J <style> mix).
-# Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v",
+# Writes <out>.dat, columns "time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v
+# sigma_v_rock sigma_h_rock n_ip n_dp" (the last four: the rock probe, see the measuring point),
 # <out>.balance.dat (the in-situ stress phase: time sigma_top sigma_right sigma_bottom sigma_left)
 # and <out>.dump every t_dump s of the excavation phase (id type x y vx vy i_phase i_crack,
 # pressure, stress, damage: ../cdsph_dump.inc; -var image 1 adds crack pictures).
@@ -41,7 +42,10 @@
 #   the line of their centres: (35, 40.5), (35, 29.5), (29, 35), (41, 35). Its stress (compression
 #   positive) is the mean over the intact rock particles (IPs) within r_probe = 1 m of it, 0 once
 #   none is left (a DP's stress is frozen when it cracks: it carries load by contact only); the
-#   displacement is the mean over the particles that were there at t = 0 (IPs and DPs).
+#   displacement is the mean over the particles that were there at t = 0 (IPs and DPs). The rock
+#   probe (sigma_v_rock, sigma_h_rock) is the mean over all rock particles in the same disc, IPs
+#   with their stress and DPs with the stress their contacts carry (compute cdsph/atom dp
+#   contact); n_ip and n_dp count them (docs/qys.md#the-rock-probe-issue-17-item-5).
 # - Bedding: bands of thickness 1 m every 5 m (interlayer 4 m: the paper's "3-5 times the bedding
 #   thickness"; spacing the same for every dip) at angle `dip` from +x through the domain centre
 #   (offset by dx/4).
@@ -318,12 +322,27 @@ variable        vw atom v_isw*sqrt(vx^2+vy^2)
 compute         cw all reduce/region cave sum v_isw v_pw v_vw
 variable        cave_p equal c_cw[2]/ternary(c_cw[1]>0,c_cw[1],1)
 variable        cave_v equal c_cw[3]/ternary(c_cw[1]>0,c_cw[1],1)
+# the rock probe (issue 17 item 5): the mean over every rock particle in the same disc, IPs
+# (i_phase 1) with their rock stress and DPs (i_phase 2) with the stress their contacts carry
+# (compute cdsph/atom, dp contact: the default with sph/dp-contact), compression positive; it
+# equals sigma_v/sigma_h while no DP is in the disc (mode brittle: no damage) and does not read 0
+# once its IPs have cracked. n_ip, n_dp: the numbers of IPs and DPs in the disc.
+compute         cds all cdsph/atom syy sxx
+variable        isrk atom (i_phase==1)||(i_phase==2)
+variable        isdp atom i_phase==2
+variable        syyr atom -v_isrk*c_cds[1]
+variable        sxxr atom -v_isrk*c_cds[2]
+compute         prr all reduce/region probe sum v_isrk v_syyr v_sxxr v_isdp
+variable        sigma_v_rock equal c_prr[2]/ternary(c_prr[1]>0,c_prr[1],1)
+variable        sigma_h_rock equal c_prr[3]/ternary(c_prr[1]>0,c_prr[1],1)
+variable        n_ip equal c_pr[1]
+variable        n_dp equal c_prr[4]
 variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
 print           "# ${out}: side ${side}, dip ${dip} deg, dx = ${dx} m, h = ${h} m (water ${hw} m), dt = ${dt} s, cave ${xcv} ${ycv} R ${R_cave}, probe ${xp} ${yp} r ${r_probe}" file ${out}.dat screen no
 print           "# in-situ: top $(f_ltop[1]:%.6g) right $(f_lrgt[1]:%.6g) bottom $(f_lbot:%.6g) left $(f_llft:%.6g) Pa; strength factor ${sfac}; stresses compression positive (Pa), disp (m), cave_p (Pa), cave_v (m/s)" append ${out}.dat screen no
-fix             out all print ${every} "${t} ${sigma_v} ${sigma_h} ${disp} ${nt} ${ns} ${cave_p} ${cave_v}" &
+fix             out all print ${every} "${t} ${sigma_v} ${sigma_h} ${disp} ${nt} ${ns} ${cave_p} ${cave_v} ${sigma_v_rock} ${sigma_h_rock} ${n_ip} ${n_dp}" &
                 append ${out}.dat screen no &
-                title "# time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v"
+                title "# time sigma_v sigma_h disp cracks_tensile cracks_shear cave_p cave_v sigma_v_rock sigma_h_rock n_ip n_dp"
 include         ../cdsph_dump.inc
 thermo          $(ternary(round(0.02/v_dt)>1,round(0.02/v_dt),1))
 thermo_style    custom step time v_sigma_v v_sigma_h v_disp v_nt v_ns v_cave_p v_cave_v cpu cpuremain
