@@ -330,15 +330,23 @@ def _qys_frames(tab, dump, times) -> list:
 
 def _qys_monitors(axes, tab, side: str, st) -> list:
     """The three monitor panels of qys_scenario on ``axes`` (stress and displacement, cracks,
-    cave pressure and speed with TP1/PP/TP2); returns them."""
+    cave pressure and speed with TP1/PP/TP2); returns them. The stress panel: the monitor stress
+    (tangential, IP-only: the stages follow it), the component the paper names (IP-only) and,
+    in tables that have it, the rock probe's tangential component (IPs and DPs)."""
     from . import qys
 
     t = tab["time"]
     ax1, ax2, ax3 = axes
-    name = "sigma_h" if side in ("roof", "bottom") else "sigma_v"
-    ax1.plot(t, qys.monitor_stress(tab, side) / 1e6, "k-", lw=1, label=name)
+    name = qys.monitor_name(side)
+    ax1.plot(t, qys.monitor_stress(tab, side) / 1e6, "k-", lw=1, label=f"{name} (IPs; stages)")
+    ax1.plot(t, qys.paper_stress(tab, side) / 1e6, "-", color="0.6", lw=0.8,
+             label=f"{qys.paper_name(side)} (IPs; the paper's)")
+    rock = qys.rock_stress(tab, name)
+    if rock is not None:
+        ax1.plot(t, rock / 1e6, ":", color="#1f77b4", lw=1, label=f"{name}_rock (IPs + DPs)")
     ax1.set_xlabel("time (s)")
-    ax1.set_ylabel(f"{name} (MPa)")
+    ax1.set_ylabel("probe stress (MPa)")
+    ax1.legend(fontsize=6, loc="upper right")
     ax1b = ax1.twinx()
     ax1b.plot(t, tab["disp"], "g-", lw=1)
     ax1b.set_ylabel("displacement (m)", color="g")

@@ -27,6 +27,14 @@ Stage and turning-point definitions (docs/qys.md; all thresholds are arguments):
   cave speed enters fast propagation (first exceeds ``v_fast``), whichever is first and not before
   stage III, if the speed does reach ``v_fast``; otherwise not at all (local inrush only);
   a stage that does not follow from the curves is reported as not reached (None).
+
+Monitors (issue 17 item 5; docs/qys.md#the-rock-probe-issue-17-item-5): besides the monitor
+stress (the tangential component) the report and figures show the component the paper names
+(``paper_stress``: sigma_v for roof and bottom caves, sigma_h for sidewall caves) and, in the
+tables that have them (``ROCK_COLUMNS``; older 8-column tables do not), the rock probe: the mean
+over all rock particles of the probe disc, DPs with the stress their contacts carry, which does
+not read 0 once the disc's IPs have cracked. The stage detection stays on the IP-only monitor
+stress.
 """
 
 from __future__ import annotations
@@ -77,6 +85,10 @@ def parse(name: str) -> tuple[str, int]:
 _IDENTITY = re.compile(r"side (\w+), dip ([-+0-9.eE]+) deg")
 COLUMNS = ("time", "sigma_v", "sigma_h", "disp", "cracks_tensile", "cracks_shear", "cave_p",
            "cave_v")
+# the rock probe's columns after COLUMNS (qys_scene.inc since issue 17 item 5): the mean stress
+# (compression positive) over the IPs and DPs of the probe disc, the DPs' from their contacts
+# (compute cdsph/atom dp contact), and the numbers of IPs and DPs in the disc
+ROCK_COLUMNS = ("sigma_v_rock", "sigma_h_rock", "n_ip", "n_dp")
 
 
 def identify(dat: str | Path, tab: io.Table | None = None) -> tuple[str, int | float]:
@@ -201,6 +213,13 @@ class Result:
     cracks_tensile: int
     cracks_shear: int
     t_end: float
+    # the other monitors (None where the table lacks them): the peak of the component the paper
+    # names (smoothed as the monitor stress), the peak of the rock probe's monitor component, the
+    # first time the probe disc holds no IP and the rock probe's mean monitor stress from then on
+    s_peak_paper: float | None = None
+    s_peak_rock: float | None = None
+    t_no_ip: float | None = None
+    s_rock_no_ip: float | None = None
 
     @property
     def risk(self) -> tuple:
@@ -224,10 +243,39 @@ def probe(tab: io.Table) -> tuple[float, float, float]:
                           "found none")
 
 
+def monitor_name(side: str) -> str:
+    """The column of the monitor stress: sigma_h for roof and bottom caves, sigma_v for sidewall
+    caves."""
+    return "sigma_h" if side in ("roof", "bottom") else "sigma_v"
+
+
+def paper_name(side: str) -> str:
+    """The column of the component the paper names (paper-notes.md "Monitors"): vertical stress
+    for roof and bottom caves, horizontal for sidewall caves (across the water-resistant rock)."""
+    return "sigma_v" if side in ("roof", "bottom") else "sigma_h"
+
+
 def monitor_stress(tab: io.Table, side: str) -> np.ndarray:
     """The stress along the water-resistant rock, tangential to both openings: sigma_h for roof and
     bottom caves, sigma_v for sidewall caves (docs/qys.md: why not the component across it)."""
-    return tab["sigma_h"] if side in ("roof", "bottom") else tab["sigma_v"]
+    return tab[monitor_name(side)]
+
+
+def paper_stress(tab: io.Table, side: str) -> np.ndarray:
+    """The component the paper names (``paper_name``), IP-only as the monitor stress."""
+    return tab[paper_name(side)]
+
+
+def has_rock_probe(tab: io.Table) -> bool:
+    """True when the table has the rock probe's columns (ROCK_COLUMNS); 8-column tables from
+    before issue 17 item 5 do not."""
+    return all(c in tab for c in ROCK_COLUMNS)
+
+
+def rock_stress(tab: io.Table, name: str) -> np.ndarray | None:
+    """The rock probe's column of component ``name`` (sigma_v or sigma_h): the mean over the IPs
+    and DPs of the probe disc; None for a table without it."""
+    return tab[f"{name}_rock"] if has_rock_probe(tab) else None
 
 
 def analyse(dat: str | Path, **kw) -> Result:
@@ -236,11 +284,21 @@ def analyse(dat: str | Path, **kw) -> Result:
     tab = io.read_dat(dat)
     side, dip = identify(dat, tab)
     tab.require(COLUMNS, "a QYS run's table")
-    st = detect(tab["time"], monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
+    t = tab["time"]
+    st = detect(t, monitor_stress(tab, side), tab["cave_p"], tab["cave_v"],
                 disp=tab["disp"], **kw)
+    sw = kw.get("stress_window", 0.004)
+    others = {"s_peak_paper": float(np.max(smooth(t, paper_stress(tab, side), sw)))}
+    rock = rock_stress(tab, monitor_name(side))
+    if rock is not None:
+        others["s_peak_rock"] = float(np.max(smooth(t, rock, sw)))
+        gone = np.nonzero(tab["n_ip"] == 0)[0]
+        if len(gone):
+            others["t_no_ip"] = float(t[gone[0]])
+            others["s_rock_no_ip"] = float(np.mean(rock[gone[0]:]))
     return Result(Path(dat).stem, side, dip, st, float(np.max(tab["disp"])),
                   int(tab["cracks_tensile"][-1]), int(tab["cracks_shear"][-1]),
-                  float(tab["time"][-1]))
+                  float(t[-1]), **others)
 
 
 def rank(results: list[Result]) -> list[Result]:

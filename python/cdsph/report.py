@@ -39,6 +39,21 @@ def _table(ranked: list[qys.Result]) -> list[str]:
     return lines
 
 
+def _monitors(ranked: list[qys.Result]) -> list[str]:
+    """The monitors of each run: the tangential component (the monitor stress of the stages),
+    the component the paper names, and the rock probe (IPs and DPs; "-" for a table without it)."""
+    lines = ["| scenario | tangential (stages) peak MPa | paper's component peak MPa | "
+             "rock probe peak MPa | probe without IPs from s | rock probe mean since MPa |",
+             "|---|---|---|---|---|---|"]
+    for r in ranked:
+        lines.append(
+            f"| {r.name} | {qys.monitor_name(r.side)} {r.stages.s_peak / 1e6:.1f} | "
+            f"{qys.paper_name(r.side)} {_f(r.s_peak_paper and r.s_peak_paper / 1e6, '{:.1f}')} | "
+            f"{_f(r.s_peak_rock and r.s_peak_rock / 1e6, '{:.1f}')} | {_f(r.t_no_ip)} | "
+            f"{_f(r.s_rock_no_ip and r.s_rock_no_ip / 1e6, '{:.2f}')} |")
+    return lines
+
+
 def _by_side(results: list[qys.Result], ranked: list[qys.Result]) -> list[str]:
     """Our risk order of each cave position beside the paper's findings."""
     lines = []
@@ -119,7 +134,15 @@ def qys_report(dats: list[str | Path], outdir: str | Path, figures: bool = True,
     lines += _table(ranked)
     lines += ["", "Rows are in risk order, most dangerous first (stage reached, then earlier "
               "overall inrush, larger displacement, faster cave water, more cracks).", "",
-              "## By cave position, beside the paper", ""]
+              "## Monitors", "",
+              "The stages follow the tangential component of the IP-only probe (the intact "
+              "particles within r_probe of the measuring point, 0 once none is left); the paper "
+              "names the component across the rock (vertical for roof and bottom caves, "
+              "horizontal for sidewall caves). The rock probe (tables with sigma_v_rock, "
+              "sigma_h_rock) averages the tangential component over the IPs and the DPs of the "
+              "disc, the DPs with the stress their contacts carry (docs/qys.md).", ""]
+    lines += _monitors(ranked)
+    lines += ["", "## By cave position, beside the paper", ""]
     lines += _by_side(results, ranked)
     num = _paper_numbers(results)
     if num:
