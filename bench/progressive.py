@@ -7,6 +7,8 @@ decks at several spacings, loading rates and lattices, beside the paper's brittl
 
 Cases (deck defaults unless named):
   mesh     ucs_progressive.in at each --dx
+  projection  the same with -var residual projection (r of the effective stress, before
+           'residual incremental' became the decks' default)
   tension  tension_direct.in at each --dx (mode softening, no heterogeneity)
   rate     ucs_progressive.in and ucs_intact.in at dx 2 mm, v_load 0.5 and 0.125 m/s
   lattice  ucs_progressive.in at dx 2 mm, square lattice and jitter 0.1
@@ -20,7 +22,8 @@ Prints one line per run: first peak, apparent modulus (20-50% of the peak), the 
 cracked over the peak, the cracked fractions at the peak and at 1.2x its strain, the fracture
 energy at 1.5x the peak strain (J per m of thickness), the kinetic over strain energy of the
 sample at half the peak, and the energy account at the end (platens' work, viscous dissipation,
-artificial stress's work, fracture energy, the largest balance residual over the work). dx = 1 mm takes about 2 minutes. Measures; asserts nothing.
+artificial stress's work, fracture energy, the broken parts' plastic work ('return'), the largest
+balance residual over the work). dx = 1 mm takes about 2 minutes. Measures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -49,6 +52,9 @@ def runs(cases, dxs):
     for c in cases:
         if c == "mesh":
             out += [(f"softening dx {dx * 1e3:g} mm", PROG, {"dx": dx}, 1.0, dx) for dx in dxs]
+        elif c == "projection":
+            out += [(f"projection dx {dx * 1e3:g} mm", PROG, {"dx": dx, "residual": "projection"},
+                     1.0, dx) for dx in dxs]
         elif c == "tension":
             out += [(f"tension dx {dx * 1e3:g} mm", TENSION, {"dx": dx}, -1.0, dx) for dx in dxs]
         elif c == "rate":
@@ -91,14 +97,17 @@ def summary(name, tab, sign, dx):
 
 def balance(tab):
     """The energy account of ucs_output.inc at the end: the platens' work, the viscous
-    dissipation, the artificial stress's work, the fracture energy (J per m) and the largest
+    dissipation, the artificial stress's work, the fracture energy, the plastic work of the
+    broken parts' returns ('residual incremental'; J per m) and the largest
     |energy_residual| over the run / the final work."""
     if "energy_residual" not in tab.names:
         return ""
     w = float(tab["work"][-1])
     res = float(np.abs(np.asarray(tab["energy_residual"])).max() / w) if w else float("nan")
+    rd = (f" return {tab['residual_dissipation'][-1]:.1f}" if "residual_dissipation" in tab.names
+          else "")
     return (f"  W {w:.1f} visc {tab['viscous'][-1]:.1f} art {tab['artificial_stress_work'][-1]:.2f} "
-            f"G {tab['fracture_energy'][-1]:.1f} J |res|/W {100 * res:.2f}%")
+            f"G {tab['fracture_energy'][-1]:.1f}{rd} J |res|/W {100 * res:.2f}%")
 
 
 def main(argv=None) -> int:
@@ -159,6 +168,29 @@ def main(argv=None) -> int:
                     {"fracture": "softening"}, (0.5, 0.9, 1.0), tips=True)
             print("wrote", a.pattern_flaws)
     return 0
+
+
+def figure(done, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    for name, tab, sign, dx in done:
+        if name.startswith("tension"):
+            continue
+        e, s = sign * np.asarray(tab["strain"]), sign * np.asarray(tab["stress"])
+        n = round(W / dx) * round(H / dx)
+        c = (np.asarray(tab["cracks_tensile"]) + np.asarray(tab["cracks_shear"])) / n
+        ax[0].plot(100 * e, s / 1e6, label=name)
+        ax[1].plot(100 * e, 100 * c, label=name)
+    ax[0].set(xlabel="axial strain (%)", ylabel="axial stress (MPa)")
+    ax[1].set(xlabel="axial strain (%)", ylabel="cracked particles (% of the sample)")
+    ax[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def flaw_tips(dx=0.002):
