@@ -96,16 +96,18 @@ def test_ucs_progressive_cracks_before_the_peak(ucs_progressive):
 
 def test_energy_balance_closes_in_compression(ucs_progressive):
     """Issue 15, item 5, in the UCS sample through its shear bands: the same balance within 2% of
-    the work at all times (measured 0.8% at 4 mm, 1.3% at 2 mm; at 1 mm 5.0%, growing in the
-    bands after the peak: docs). Without the artificial stress's work (c_ID[2]) 2 mm is off by
-    2.2%; with the softening law's G/b per particle in place of the energy the damage releases
-    the account claimed 4x the platens' work (a broken particle keeps friction-held stress)."""
+    the work at all times (measured with 'residual incremental', the deck's default: 0.53% at
+    4 mm, 0.31% at 2 mm; 0.23% at 1 mm in the slow test below). With 'residual projection' it was
+    0.81 / 1.30 / 4.97%, growing in the bands after the peak at 1 mm (the projection is not a
+    potential: docs). Without the artificial stress's work (c_ID[2]) 2 mm was off by 2.2%; with
+    the softening law's G/b per particle in place of the energy the damage releases the account
+    claimed 4x the platens' work (a broken particle keeps friction-held stress)."""
     for dx in (0.004, 0.002):
         assert energy_residual(ucs_progressive[f"table {dx}"]) < 0.02, dx
 
 
 @pytest.mark.xfail(strict=True, reason="issue 15 targets missed at the default dx 2 mm: onset at "
-                   "0.88 of the peak (target <= 0.85), 12.9% cracked at the peak (<= 10%), 46.8% at "
+                   "0.88 of the peak (target <= 0.85), 12.9% cracked at the peak (<= 10%), 47.6% at "
                    "1.2x the peak strain (<= 30%); docs/validation_rock.md#progressive-failure")
 @pytest.mark.parametrize("target", ["onset", "at_peak", "at_1p2"])
 def test_ucs_progressive_issue_targets(ucs_progressive, target):
@@ -122,7 +124,8 @@ def test_ucs_progressive_issue_targets(ucs_progressive, target):
 def test_ucs_progressive_fine_spacings_agree(ucs_progressive, tmp_path):
     """dx 1 mm against the default 2 mm (about 2 minutes): the issue's mesh-objectivity targets
     between these two spacings, first peak within 5% (measured 1.1%), apparent modulus within 2%
-    (1.1%) and fracture energy at 1.5x the peak strain within 15% (8.2%). Against 4 mm the modulus
+    (1.1%), fracture energy at 1.5x the peak strain within 15% (8.5%), and the energy balance
+    within 2% at 1 mm too (0.23%; 4.97% with 'residual projection'). Against 4 mm the modulus
     misses (3.6%): docs/validation_rock.md#progressive-failure."""
     run_lmp(BENCH / "ucs_progressive.in", tmp_path, {"dx": 0.001, "out": tmp_path / "u"})
     fine = rock.progressive(io.read_dat(tmp_path / "u.dat"), n_sample(0.001))
@@ -130,6 +133,7 @@ def test_ucs_progressive_fine_spacings_agree(ucs_progressive, tmp_path):
     assert abs(fine.peak / ref.peak - 1) < 0.05
     assert abs(fine.modulus / ref.modulus - 1) < 0.02
     assert abs(fine.energy_at_1p5 / ref.energy_at_1p5 - 1) < 0.15
+    assert energy_residual(io.read_dat(tmp_path / "u.dat")) < 0.02
 
 
 BLOCK = ROCK_BLOCK_2D.replace("boundary f f p", "boundary p p p").replace(
