@@ -203,7 +203,7 @@ group           lft region lft
 group           rgt region rgt
 group           faces union bot top lft rgt
 group           rock subtract all faces
-neighbor        $(0.3*v_hw) bin
+neighbor        $(0.3*v_hwf) bin                  # the finest water band's: a coarse skin would triple the fine particles' lists
 neigh_modify    every 1 delay 0 check yes
 
 include         ../cdsph_state.inc
