@@ -127,7 +127,10 @@ bool FixCDSPHEPS::covers(const Contour &c, double x, double y, double rs)
       const double th = p[0] * DEG2RAD;
       const double d = -(x - p[3]) * sin(th) + (y - p[4]) * cos(th);
       const double dd = d - p[1] * floor(d / p[1] + 0.5);
-      return fabs(dd) <= 0.5 * p[2];
+      // a particle on a band's edge is inside: the 1e-9 of the spacing makes that independent
+      // of the last bit of its coordinates (lattices whose rows fall on the edges gave other
+      // bands on other processor grids: balance shift, tests/test_qys_balance.py)
+      return fabs(dd) <= 0.5 * p[2] + 1.0e-9 * p[1];
     }
   }
   return false;

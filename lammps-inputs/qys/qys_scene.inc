@@ -281,6 +281,14 @@ fix             balanced all halt 10 v_stopped == 1 error continue
 thermo          200
 thermo_style    custom step time v_s_top v_s_rgt v_s_bot v_s_lft cpu cpuremain
 thermo_modify   flush yes
+# -var loadbalance none|shift: LAMMPS' static load balance among the ranks before the first run
+# (the windows put most particles in a small part of the box): none (default, LAMMPS' regular
+# processor grid) or shift (the grid's planes moved until no rank holds more than 1.05 of the
+# mean: balance 1.05 shift xy 20 1.05); docs/qys.md "Many ranks". (rcb needs comm_style tiled,
+# which refuses the reverse communication of a fix variable the scene uses.)
+variable        loadbalance index none
+if "${loadbalance} == shift" then "balance 1.05 shift xy 20 1.05" &
+  elif "${loadbalance} != none" "print 'QYS deck: loadbalance must be none or shift, got ${loadbalance}'" "quit 1"
 run             $(round(v_t_balance/v_dt))
 if "$(v_stopped) == 0" then "print 'WARNING: QYS in-situ stress: the servos had not stopped by t_balance = ${t_balance} s (run longer with -var t_balance); the excavation starts from the stress reached'"
 unfix           balanced
