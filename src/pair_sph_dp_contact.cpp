@@ -55,6 +55,11 @@ PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
     dt_limit({0.0, 0.0, ""})
 {
   comm_reverse = 6;    // contact_virial()
+  // compute pair sph/dp-contact: the energy the Coulomb slip and the normal damping have
+  // dissipated on this rank since the style was defined (J), and the shear springs' energy now
+  nextra = 3;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = pvector[2] = 0.0;
   single_enable = 0;
   restartinfo = 1;
   no_virial_fdotr_compute = 1;
@@ -73,6 +78,7 @@ PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
 PairSPHDPContact::~PairSPHDPContact()
 {
   if (copymode) return;
+  delete[] pvector;
   memory->destroy(cvir);
   if (!fix_history)
     modify->delete_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me));
@@ -132,6 +138,7 @@ void PairSPHDPContact::compute(int eflag, int vflag)
   }
 
   int touching = 0;
+  double slip_loss = 0.0, damp_loss = 0.0, shear_energy = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -200,7 +207,19 @@ void PairSPHDPContact::compute(int eflag, int vflag)
         const double vt[3] = {vtx, vty, vtz};
         increment_shear(fs, ks[itype][jtype] * dt, vt);
       }
-      coulomb_cap(fs, mu[itype][jtype] * fn);
+      // the Coulomb cap; what the slip dissipates, cap x the slip (|F_trial| - cap) / k_s,
+      // and the normal damping, (k_n U_n - F_n) v_n dt (c v_n^2 dt; the spring energy a clamped
+      // force does not return when F_n would be attractive)
+      const double k_s = ks[itype][jtype], cap = mu[itype][jtype] * fn;
+      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      if (shearupdate && k_s > 0.0) {
+        const double ftrial = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+        if (ftrial > cap) slip_loss += share * cap * (ftrial - cap) / k_s;
+      }
+      if (shearupdate) damp_loss += share * (k_n * un - fn) * vn * dt;
+      coulomb_cap(fs, cap);
+      if (k_s > 0.0)
+        shear_energy += share * 0.5 * (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / k_s;
 
       const double fx = fn * nx + fs[0];
       const double fy = fn * ny + fs[1];
@@ -227,6 +246,9 @@ void PairSPHDPContact::compute(int eflag, int vflag)
     }
   }
   ncontact = touching;
+  pvector[0] += slip_loss;
+  pvector[1] += damp_loss;
+  pvector[2] = shear_energy;
 }
 
 /* ---------------------------------------------------------------------- */
