@@ -71,6 +71,21 @@ namespace CDSPH {
     }
   }
 
+  // the energy the Coulomb cap dissipates when it caps the trial shear force fs: cap x the
+  // slip (|F_trial| - cap) / k_s; 0 below the cap or without shear stiffness
+  inline double slip_loss(const double *fs, double cap, double ks)
+  {
+    if (ks <= 0.0) return 0.0;
+    const double ftrial = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+    return ftrial > cap ? cap * (ftrial - cap) / ks : 0.0;
+  }
+
+  // the energy of a shear spring that carries fs: |F_s|^2 / 2 k_s
+  inline double shear_spring_energy(const double *fs, double ks)
+  {
+    return ks > 0.0 ? 0.5 * (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks : 0.0;
+  }
+
 }    // namespace CDSPH
 }    // namespace LAMMPS_NS
 

@@ -138,7 +138,7 @@ void PairSPHDPContact::compute(int eflag, int vflag)
   }
 
   int touching = 0;
-  double slip_loss = 0.0, damp_loss = 0.0, shear_energy = 0.0;
+  double slip = 0.0, damp = 0.0, shear = 0.0;    // losses and shear energy (compute pair)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -212,14 +212,12 @@ void PairSPHDPContact::compute(int eflag, int vflag)
       // force does not return when F_n would be attractive)
       const double k_s = ks[itype][jtype], cap = mu[itype][jtype] * fn;
       const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      if (shearupdate && k_s > 0.0) {
-        const double ftrial = sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
-        if (ftrial > cap) slip_loss += share * cap * (ftrial - cap) / k_s;
+      if (shearupdate) {
+        slip += share * slip_loss(fs, cap, k_s);
+        damp += share * (k_n * un - fn) * vn * dt;
       }
-      if (shearupdate) damp_loss += share * (k_n * un - fn) * vn * dt;
       coulomb_cap(fs, cap);
-      if (k_s > 0.0)
-        shear_energy += share * 0.5 * (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / k_s;
+      shear += share * shear_spring_energy(fs, k_s);
 
       const double fx = fn * nx + fs[0];
       const double fy = fn * ny + fs[1];
@@ -237,18 +235,26 @@ void PairSPHDPContact::compute(int eflag, int vflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, fx, fy, fz, dx, dy, dz);
       }
       if (cv) {
-        const double w[6] = {0.5 * dx * fx, 0.5 * dy * fy, 0.5 * dz * fz,
-                             0.5 * dx * fy, 0.5 * dx * fz, 0.5 * dy * fz};
-        for (int k = 0; k < 6; k++) cv[i][k] += w[k];
-        if (newton_pair || j < nlocal)
-          for (int k = 0; k < 6; k++) cv[j][k] += w[k];
+        const double d[3] = {dx, dy, dz}, fc[3] = {fx, fy, fz};
+        tally_virial(cv, i, j, newton_pair || j < nlocal, d, fc);
       }
     }
   }
   ncontact = touching;
-  pvector[0] += slip_loss;
-  pvector[1] += damp_loss;
-  pvector[2] = shear_energy;
+  pvector[0] += slip;
+  pvector[1] += damp;
+  pvector[2] = shear;
+}
+
+// half of r_ij f_ij on each partner of a contact (compute cdsph/atom's DP stress)
+void PairSPHDPContact::tally_virial(double **cv, int i, int j, bool both, const double *d,
+                                    const double *fc)
+{
+  const double w[6] = {0.5 * d[0] * fc[0], 0.5 * d[1] * fc[1], 0.5 * d[2] * fc[2],
+                       0.5 * d[0] * fc[1], 0.5 * d[0] * fc[2], 0.5 * d[1] * fc[2]};
+  for (int k = 0; k < 6; k++) cv[i][k] += w[k];
+  if (both)
+    for (int k = 0; k < 6; k++) cv[j][k] += w[k];
 }
 
 /* ---------------------------------------------------------------------- */

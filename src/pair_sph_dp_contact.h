@@ -67,6 +67,7 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   double **cvir;        // per-atom contact virial, local and ghost
 
   void allocate();
+  static void tally_virial(double **cv, int i, int j, bool both, const double *d, const double *fc);
   // pairs that can touch: anything with a DP, and rock on boundary particles with 'walls yes'
   // (in the header so that the pair loop inlines it: it was a call through the PLT per neighbour);
   // never water (cdsph_phase.h)
