@@ -18,6 +18,7 @@
 #include "fix_cdsph_fracture.h"
 #include "fix_cdsph_integrate.h"
 #include "fix_cdsph_load.h"
+#include "fix_cdsph_relax.h"
 #include "pair_sph_dp_contact.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
@@ -57,6 +58,11 @@ static Fix *eps_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHLoad(lmp, argc, argv);
+}
+
+static Fix *relax_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixCDSPHRelax(lmp, argc, argv);
 }
 
 static Command *timestep_creator(LAMMPS *lmp)
@@ -117,6 +123,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cdsph/eps";
   plugin.info = "CDSPH explicit particle search (DPs, material, water or deletion along contours)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &eps_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/relax";
+  plugin.info = "CDSPH particle relaxation (shifting) at the start of a run";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &relax_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

@@ -1277,6 +1277,7 @@ void *PairSPHFluidLJ::extract(const char *str, int &dim)
   if (strcmp(str, "h") == 0) return (void *) h;    // smoothing length per type pair
   dim = 0;
   if (strcmp(str, "xsph_eps") == 0) return (void *) &xsph_eps;
+  if (strcmp(str, "kernel") == 0) return (void *) &kernel;    // CDSPH::CUBIC or WENDLAND
   return nullptr;
 }
 

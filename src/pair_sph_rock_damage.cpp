@@ -558,6 +558,9 @@ void PairSPHRockDamage::allocate()
   memory->create(wfac, n + 1, n + 1, "pair:wfac");
   memory->create(ffac, n + 1, n + 1, "pair:ffac");
   memory->create(iwdp, n + 1, n + 1, "pair:iwdp");
+  // 0 for the type pairs this style has no coefficients for (under hybrid; fix cdsph/relax)
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) h[i][j] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -935,6 +938,8 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
   if (strcmp(str, "G") == 0) return (void *) G;
   dim = 2;
   if (strcmp(str, "h") == 0) return (void *) h;    // smoothing length per type pair
+  dim = 0;
+  if (strcmp(str, "kernel") == 0) return (void *) &kernel;    // CDSPH::CUBIC or WENDLAND
   return nullptr;
 }
 
