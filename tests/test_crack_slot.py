@@ -8,7 +8,9 @@ bounds: the 2D sharp-edged slot's contraction pi/(pi + 2) = 0.611 (Kirchhoff fre
 and a frictionless slot flowing full, sqrt((head + L)/head) = sqrt(0.32/0.28) = 1.07 (Bernoulli
 to the slot's lower end, L = 4 dx below its entry); 3% more on each side for the counting (one
 particle is 1e-4 m^2 of the 78e-4 m^2 passed). Measured: 0.874 with dprange 0.75 at width 1
-(docs/validation_fsi.md); today's 0.594 lies below the lower bound.
+(docs/validation_fsi.md); today's 0.594 lies below the ideal 0.611 but inside LOW = 0.581 (the
+3% counting margin), so the bracket does not separate today's range from the option's: the
+option's test is the bracket, today's the blocked 0.5 dx slot.
 """
 
 from __future__ import annotations
