@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    CDSPH for LAMMPS: compute cdsph/atom
 
-   compute ID group cdsph/atom [attribute ...] [tait rho0 c0]
+   compute ID group cdsph/atom [attribute ...] [dp contact|frozen] [tait rho0 c0]
 
    The stress of each particle as the pair style that models it has it (tension positive):
      water (i_phase 0)     -P I, P the Tait pressure of pair sph/fluid-lj for the particle's type
