@@ -499,7 +499,7 @@ void FixCDSPHFracture::update_damage()
   // to it only to rounding, would store that rounding in Delta (split runs would drift apart)
   if (dres && update->setupflag == 0)
     for (int i = 0; i < nlocal; i++) {
-      if (phase[i] != ROCK || !(dmg[i] > 0.0)) continue;
+      if (!(atom->mask[i] & groupbit) || phase[i] != ROCK || !(dmg[i] > 0.0)) continue;
       const int t = type[i];
       double c[6], R[6];
       const double vol = own_stress(i, c);

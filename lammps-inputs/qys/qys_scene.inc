@@ -41,7 +41,8 @@
 # - Measuring point: the middle of the 2 m of water-resistant rock between cave and tunnel, on
 #   the line of their centres: (35, 40.5), (35, 29.5), (29, 35), (41, 35). Its stress (compression
 #   positive) is the mean over the intact rock particles (IPs) within r_probe = 1 m of it, 0 once
-#   none is left (a DP's stress is frozen when it cracks: it carries load by contact only); the
+#   none is left (the stage detection's monitor, kept as it was; the rock probe below adds the
+#   DPs); the
 #   displacement is the mean over the particles that were there at t = 0 (IPs and DPs). The rock
 #   probe (sigma_v_rock, sigma_h_rock) is the mean over all rock particles in the same disc, IPs
 #   with their stress and DPs with the stress their contacts carry (compute cdsph/atom dp
