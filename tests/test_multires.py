@@ -11,7 +11,8 @@ with its own h and mass; the type pairs across bands are mixed from each band's 
 - The water column across two bands (hydrostatic_bands.in) against exact compressible
   hydrostatics: the target of the issue is 1% at both probes; the bottom probe meets it, the mid
   probe 0.1 m below the interface does not (strict xfail with the measurement; cause in
-  docs/validation.md#multi-resolution).
+  docs/validation.md#multi-resolution), nor with 300 iterations of fix cdsph/relax (-var relax
+  300; strict xfail: +3.03%; the bottom probe +0.81%).
 """
 
 from __future__ import annotations
@@ -106,8 +107,9 @@ def test_cross_pair_without_mixing_names_the_remedy(tmp_path):
         "give 1 1 and 2 2 and 'pair_modify mix arithmetic' to mix it from them")
 
 
-def hydrostatic_bands(tmp_path):
-    run_lmp(BENCH / "hydrostatic_bands.in", tmp_path, vars={"out": tmp_path / "hb"}, timeout=300)
+def hydrostatic_bands(tmp_path, **extra):
+    run_lmp(BENCH / "hydrostatic_bands.in", tmp_path, vars={"out": tmp_path / "hb", **extra},
+            timeout=300)
     text = (tmp_path / "hb.dat").read_text()
     ref = re.search(r"p_bottom = ([0-9.]+) Pa .* p_mid = ([0-9.]+) Pa", text)
     rows = np.loadtxt(tmp_path / "hb.dat", comments="#")
@@ -130,6 +132,27 @@ def test_water_column_across_bands_bottom(bands):
                    "the 2:1 spacing jump (docs/validation.md#multi-resolution)")
 def test_water_column_across_bands_mid(bands):
     assert abs(bands[1]) < 0.01, f"mid probe {bands[1]:+.2%} of exact hydrostatics"
+
+
+@pytest.fixture(scope="module")
+def bands_relaxed(tmp_path_factory):
+    return hydrostatic_bands(tmp_path_factory.mktemp("hbr"), relax=300)
+
+
+def test_water_column_across_bands_bottom_relaxed(bands_relaxed):
+    """The same column after 300 iterations of fix cdsph/relax (-var relax 300: the water between
+    4 dx above the floor and 4 dx_coarse below H, 0.2 m beside each side wall held). Measured
+    2026-12-15: +0.81%."""
+    assert abs(bands_relaxed[0]) < 0.01, f"bottom probe {bands_relaxed[0]:+.2%}"
+
+
+@pytest.mark.xfail(strict=True, reason="measured +3.03% (mean of the last quarter) at the mid probe "
+                   "with -var relax 300 (target 1%): the relaxation takes the interface's "
+                   "spurious acceleration from 2.31 g to 0.24 g at the set-up (bench/"
+                   "relax_interface.py), yet the column settles with the mid probe off by as much "
+                   "as without it, of the other sign (docs/validation.md#multi-resolution)")
+def test_water_column_across_bands_mid_relaxed(bands_relaxed):
+    assert abs(bands_relaxed[1]) < 0.01, f"mid probe {bands_relaxed[1]:+.2%} of exact hydrostatics"
 
 
 def test_mixed_pairs_survive_a_restart(tmp_path):
