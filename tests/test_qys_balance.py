@@ -39,6 +39,7 @@ def test_shift_balance_evens_the_ranks_and_keeps_the_answer(tmp_path):
 
 
 def test_unknown_loadbalance_is_refused(tmp_path):
-    p = run_lmp(QYS / "qys_left_0.in", tmp_path, {"loadbalance": "rcb"}, check=False, cwd=QYS)
+    p = run_lmp(QYS / "qys_left_0.in", tmp_path, {"loadbalance": "rcb", "out": tmp_path / "q"},
+                check=False, cwd=QYS)
     assert p.returncode != 0
     assert "QYS deck: loadbalance must be none or shift, got rcb" in p.stdout

@@ -158,6 +158,8 @@ elif "${side} == right" &
   "variable xp equal ${xt}+5.0+0.5*${gap}" "variable yp equal ${ys}+0.5" &
 else "print 'QYS deck: side must be roof, bottom, left or right, got ${side}'" "quit 1"
 if "${dip} < 0 || ${dip} > 90" then "print 'QYS deck: dip must be in [0, 90] deg, got ${dip}'" "quit 1"
+variable        loadbalance index none            # or shift: LAMMPS' static balance before the first run (below)
+if "${loadbalance} != none && ${loadbalance} != shift" then "print 'QYS deck: loadbalance must be none or shift, got ${loadbalance}'" "quit 1"
 
 variable        h equal ${hfac}*${dx}
 variable        hw equal ${hfac_w}*${dx}
@@ -287,9 +289,7 @@ thermo_modify   flush yes
 # processor grid) or shift (the grid's planes moved until no rank holds more than 1.05 of the
 # mean: balance 1.05 shift xy 20 1.05); docs/qys.md "Many ranks". (rcb needs comm_style tiled,
 # which refuses the reverse communication of a fix variable the scene uses.)
-variable        loadbalance index none
-if "${loadbalance} == shift" then "balance 1.05 shift xy 20 1.05" &
-  elif "${loadbalance} != none" "print 'QYS deck: loadbalance must be none or shift, got ${loadbalance}'" "quit 1"
+if "${loadbalance} == shift" then "balance 1.05 shift xy 20 1.05"
 run             $(round(v_t_balance/v_dt))
 if "$(v_stopped) == 0" then "print 'WARNING: QYS in-situ stress: the servos had not stopped by t_balance = ${t_balance} s (run longer with -var t_balance); the excavation starts from the stress reached'"
 unfix           balanced
