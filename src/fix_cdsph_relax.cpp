@@ -216,6 +216,7 @@ double FixCDSPHRelax::sweep(int move, double &stepmax)
   double **x = atom->x;
   const double *rho = atom->rho;
   const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int *mask = atom->mask;
   const int *phase = atom->ivector[phase_index];
@@ -246,7 +247,7 @@ double FixCDSPHRelax::sweep(int move, double &stepmax)
       double w, dwq;
       shape_q(tab_kernel[k], std::sqrt(rsq) / h, w, dwq);
       // grad W = sigma / h^(d+2) w'(q)/q (x_i - x_j), V_j = m_j / rho_j
-      const double f = mass[type[j]] / rho[j] * tab_fac[k] * dwq;
+      const double f = (rmass ? rmass[j] : mass[type[j]]) / rho[j] * tab_fac[k] * dwq;
       g[0] += f * dx;
       g[1] += f * dy;
       g[2] += f * dz;
@@ -254,7 +255,7 @@ double FixCDSPHRelax::sweep(int move, double &stepmax)
     const double hi = tab_h[slot(p, ti, ti)];
     gmax = MAX(gmax, hi * std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
     if (!move) continue;
-    const double spacing = std::pow(mass[ti] / rho[i], 1.0 / dim);
+    const double spacing = std::pow((rmass ? rmass[i] : mass[ti]) / rho[i], 1.0 / dim);
     double s[3];
     for (int d = 0; d < 3; d++) s[d] = -coef * hi * hi * g[d];
     const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
