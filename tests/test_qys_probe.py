@@ -69,19 +69,23 @@ def test_rock_probe_carries_the_dp_contact_stress_where_the_ip_probe_reads_0(run
     assert np.all(tab["sigma_h"][w] == 0) and np.all(tab["sigma_v"][w] == 0)
     rock = tab["sigma_h_rock"][w]
     assert np.mean(rock != 0) > 0.9
-    assert np.mean(rock) > 0.5e6
+    # the DPs carry a compressive stress along the barrier: the in-situ stress there is of order
+    # sh = 5 MPa, so a mean above a tenth of it (0.5 MPa) is load, not contact noise
+    assert np.mean(rock) > 0.1 * 5.0e6
 
 
 def test_rock_probe_same_on_1_and_2_ranks(runs):
-    """Every column, the new ones included, on 1 and 2 ranks: the same to round-off (1e-9 of the
-    10 MPa in-situ stress; the crack counts and particle counts exactly)."""
+    """Every column, the new ones included, on 1 and 2 ranks: the same to round-off, 1e-9 of each
+    column's own scale (its largest magnitude on one rank: Pa for the stresses, m for disp, m/s
+    for cave_v); the crack counts and particle counts exactly."""
     a, b = runs["weak1"], runs["weak2"]
     assert a.names == b.names and len(a["time"]) == len(b["time"])
     for k in a.names:
         if k in ("cracks_tensile", "cracks_shear", "n_ip", "n_dp"):
             np.testing.assert_array_equal(a[k], b[k], err_msg=k)
         else:
-            assert np.max(np.abs(a[k] - b[k])) < 1e-9 * 10e6, k
+            scale = max(np.max(np.abs(a[k])), 1e-30)
+            assert np.max(np.abs(a[k] - b[k])) <= 1e-9 * scale, k
 
 
 def _write(path, tab, names):
