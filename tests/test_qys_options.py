@@ -43,7 +43,10 @@ def test_sealed_cave_pressure_matches_the_closed_form(tmp_path, c0):
     form): the cave pressure at the end of the in-situ phase (the .dat's t = 0 row) within 15% of
     the closed form with E 12 GPa, nu 0.25, sv = 10 MPa plus the rock's weight down to the cave
     centre (y = 47.5 m), sh = 5 MPa, p0 = 0.12 MPa. Measured +8.9% (0.292 against 0.268 MPa) at
-    250 m/s and +2.5% (3.83 against 3.74 MPa) at 1480 m/s (bench/qys_options.py cave)."""
+    250 m/s and +2.5% (3.83 against 3.74 MPa) at 1480 m/s (bench/qys_options.py cave). The 15%
+    is issue 17's tolerance for this check, fixed before the runs: the closed form is an infinite
+    plate (the cave is 6 m from a 70 m domain's servo faces, 2 m from the tunnel's rock) with the
+    mean far-field stress only, and the deck's rock is SPH at one spacing per metre."""
     out = tmp_path / "cave"
     run_lmp(QYS / "qys_roof_0.in", tmp_path,
             {"dx": 1.0, "t_end": 0.0025, "t_dump": 0, "c0w": c0, "E2": 12.0e9, "nu2": 0.25,
