@@ -16,8 +16,6 @@ cdsph.qys.detect finds on each probe (with and without the 0.1 m displacement ga
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -27,19 +25,13 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from cdsph import io, qys  # noqa: E402
 
-QYS = ROOT / "lammps-inputs" / "qys"
-LMP = os.environ.get("CDSPH_LMP", str(ROOT / "build" / "lmp"))
 
 
 def run(deck, out, vars_):
-    """nice build/lmp -in <deck>.in from lammps-inputs/qys with -var out and vars_; the .dat."""
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    cmd = ["nice", LMP, "-in", f"{deck}.in", "-log", f"{out}.log", "-screen", "none",
-           "-var", "out", str(out), "-var", "t_dump", "0"]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    subprocess.run(cmd, cwd=QYS, check=True)
+    """bench/qys_options.py's run (nice build/lmp on a QYS deck); the path of its .dat."""
+    from qys_options import run as run_table    # bench/ is this script's folder
+
+    run_table(deck, out, vars_)
     return Path(f"{out}.dat")
 
 
