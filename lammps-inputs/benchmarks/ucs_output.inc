@@ -29,10 +29,11 @@ variable        wart equal c_visc[2]                # the artificial stress's wo
 variable        rdiss equal f_frac[5]
 # -var contact_terms 1 (the decks with pair sph/dp-contact): its slip and damping losses and its
 # shear springs' energy (compute pair sph/dp-contact) enter the account; the water's are not in it
+# (contact_normal_energy, the normal springs' energy, is printed; it is part of strain_energy)
 variable        contact_terms index 0
 if "${contact_terms} == 1" then "compute ctc all pair sph/dp-contact" "variable cslip equal c_ctc[1]" &
-  "variable cdamp equal c_ctc[2]" "variable cshear equal c_ctc[3]" &
-  else "variable cslip equal 0" "variable cdamp equal 0" "variable cshear equal 0"
+  "variable cdamp equal c_ctc[2]" "variable cshear equal c_ctc[3]" "variable cnorm equal c_ctc" &
+  else "variable cslip equal 0" "variable cdamp equal 0" "variable cshear equal 0" "variable cnorm equal 0"
 variable        eres equal v_work+v_wart-(c_keA+c_peAll)-f_frac[4]-v_visc-f_frac[5]-v_cslip-v_cdamp-v_cshear   # from rest, stress-free
 # (f_frac[5]: what the returns of 'residual incremental' dissipate; 0 otherwise)
 # time step: the one rule of cdsph/timestep (the smallest limit the pair styles report, in the log)
@@ -43,7 +44,7 @@ variable        dt_out index 2.0e-5                # output interval (s); calibr
 variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
 print           "# ${label}: 76.2 x 152.4 mm, dx = ${dx} m, h = ${h} m, E = ${E} Pa, nu = ${nu}, c = ${c} Pa, phi = ${phi} deg, sigma_t = ${sigt} Pa, v = ${v_load} m/s" file ${out}.dat screen no
 print           "# plane-strain modulus E/(1-nu^2) = $(v_E/(1-v_nu^2):%.6g) Pa; Mohr-Coulomb UCS 2c cos(phi)/(1-sin(phi)) = $(2*v_c*cos(v_phi*PI/180)/(1-sin(v_phi*PI/180)):%.6g) Pa" append ${out}.dat screen no
-fix             out all print ${every} "${t} ${strain} ${stress} ${nt} ${ns} ${nb} ${gd} ${kes} ${pes} ${work} ${visc} ${wart} ${eres} ${rdiss} ${cslip} ${cdamp} ${cshear}" append ${out}.dat screen no title "# time strain stress cracks_tensile cracks_shear broken fracture_energy kinetic_energy strain_energy work viscous artificial_stress_work energy_residual residual_dissipation contact_slip contact_damping contact_shear_energy"
+fix             out all print ${every} "${t} ${strain} ${stress} ${nt} ${ns} ${nb} ${gd} ${kes} ${pes} ${work} ${visc} ${wart} ${eres} ${rdiss} ${cslip} ${cdamp} ${cshear} ${cnorm}" append ${out}.dat screen no title "# time strain stress cracks_tensile cracks_shear broken fracture_energy kinetic_energy strain_energy work viscous artificial_stress_work energy_residual residual_dissipation contact_slip contact_damping contact_shear_energy contact_normal_energy"
 # -var dump_dt T: the crack pattern (i_crack, d_dmg, i_phase) every T s in <out>.pattern.dump
 variable        dump_dt index 0
 if "${dump_dt} > 0" then "dump pattern all custom $(round(v_dump_dt/v_dt)) ${out}.pattern.dump id x y i_phase i_crack d_dmg" "dump_modify pattern sort id"
