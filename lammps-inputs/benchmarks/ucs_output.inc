@@ -37,7 +37,8 @@ if "${contact_terms} == 1" then "compute ctc all pair sph/dp-contact" "variable 
 variable        eres equal v_work+v_wart-(c_keA+c_peAll)-f_frac[4]-v_visc-f_frac[5]-v_cslip-v_cdamp-v_cshear   # from rest, stress-free
 # (f_frac[5]: what the returns of 'residual incremental' dissipate; 0 otherwise)
 # time step: the one rule of cdsph/timestep (the smallest limit the pair styles report, in the log)
-cdsph/timestep
+variable        dt_safety index 1                  # cdsph/timestep safety (1: the measured limits)
+cdsph/timestep  safety ${dt_safety}
 variable        dt equal dt
 variable        nsteps equal round(${t_end}/${dt})
 variable        dt_out index 2.0e-5                # output interval (s); calibration uses 1e-6
