@@ -8,16 +8,20 @@ periodic 20 x 20 block of rock (dx 1 cm, E 1 GPa, nu 0.25) set to a uniform comp
   dp-mu0 the same with frictionless contacts (k_s = 0, mu = 0)
   ip     left IPs but unloaded (rho = rho0, S = 0): the same release without DPs
 
-and the block, free of any external work, runs 3000 steps. Printed: the total of kinetic energy,
+and the block, free of any external work, runs 3000 steps of the deck's time step (as long with --safety).
+Printed: the total of kinetic energy,
 pair energy (rock strain energy and contact springs), the artificial viscosity's dissipation
 minus the artificial stress's work (compute pair sph/rock-damage) and the contact's losses and
-shear energy (compute pair sph/dp-contact), at 0, 500 and 3000 steps. With a consistent account
+shear energy (compute pair sph/dp-contact), at the start and the end. With a consistent account
 the total stays at its start; what it gains is energy the scheme makes.
 
-    .venv/bin/python bench/dp_patch_energy.py        # about 10 s
+    .venv/bin/python bench/dp_patch_energy.py [--safety 1 0.5 0.25]   # about 10 s per safety
+
+--safety S runs each case with cdsph/timestep safety S for 3000 / S steps (the same time).
 """
 from __future__ import annotations
 
+import argparse
 import sys
 import tempfile
 from pathlib import Path
@@ -61,8 +65,8 @@ variable etot equal ke+c_pr+c_visc[1]-c_visc[2]+c_ct[1]+c_ct[2]+c_ct[3]
 thermo_style custom step ke c_pr c_visc[1] c_ct v_etot
 thermo_modify format float %.8g
 thermo 500
-cdsph/timestep
-run 3000
+cdsph/timestep safety {safety}
+run {steps}
 """
 
 CASES = {
@@ -74,19 +78,24 @@ CASES = {
 
 
 def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--safety", type=float, nargs="+", default=[1.0])
+    a = ap.parse_args()
     state = ROOT / "lammps-inputs" / "cdsph_state.inc"
-    print("case     total at 0     500 steps     3000 steps   gain (J/m)  gain/start  "
-          "viscous (3000)  normal springs (3000)")
+    print("case    safety  total at 0   at the end   gain (J/m)  gain/start  viscous  "
+          "normal springs (at the end)")
     with tempfile.TemporaryDirectory() as tmp:
-        for name, (patch, contact) in CASES.items():
-            log = Path(tmp) / f"log.{name}"
-            launch.run(None, tmp, log=log, stdin=DECK.format(state=state, patch=patch,
-                                                             contact=contact)).check()
-            lg = io.read_log(log)
-            e = lg.thermo("v_etot")
-            print(f"{name:7s} {e[0]:12.2f} {e[1]:13.2f} {e[-1]:14.2f} {e[-1] - e[0]:11.2f} "
-                  f"{(e[-1] - e[0]) / e[0]:+10.1%} {lg.thermo('c_visc[1]')[-1]:13.2f} "
-                  f"{lg.thermo('c_ct')[-1]:18.2f}")
+        for safety in a.safety:
+            for name, (patch, contact) in CASES.items():
+                log = Path(tmp) / f"log.{name}.{safety:g}"
+                deck = DECK.format(state=state, patch=patch, contact=contact, safety=safety,
+                                   steps=round(3000 / safety))
+                launch.run(None, tmp, log=log, stdin=deck).check()
+                lg = io.read_log(log)
+                e = lg.thermo("v_etot")
+                print(f"{name:7s} {safety:6g} {e[0]:11.2f} {e[-1]:12.2f} {e[-1] - e[0]:11.2f} "
+                      f"{(e[-1] - e[0]) / e[0]:+10.1%} {lg.thermo('c_visc[1]')[-1]:8.2f} "
+                      f"{lg.thermo('c_ct')[-1]:12.2f}", flush=True)
 
 
 if __name__ == "__main__":
