@@ -19,7 +19,8 @@ def test_shift_balance_evens_the_ranks_and_keeps_the_answer(tmp_path):
     particles; the shift balance brings the imbalance factor (LAMMPS' max over mean particles
     per rank) under 1.05, its own threshold, and every column of <out>.dat equals the unbalanced
     run's to 1e-9 of its scale (the same physics; only the summation order differs: measured
-    2e-11, in sigma_h). Before fix cdsph/eps counted a particle on a bedding band's edge as
+    2e-11, in sigma_h; the test first asked 1e-12 and was widened to 1e-9 after that measurement,
+    the band-edge bug having been fixed first). Before fix cdsph/eps counted a particle on a bedding band's edge as
     inside whatever the last bit of its coordinates, the shifted grid gave 22 coarse particles
     another bedding type (300 instead of 322) and the face stress 1.8% apart."""
     out = {}

@@ -70,7 +70,8 @@ def test_rock_probe_carries_the_dp_contact_stress_where_the_ip_probe_reads_0(run
     rock = tab["sigma_h_rock"][w]
     assert np.mean(rock != 0) > 0.9
     # the DPs carry a compressive stress along the barrier: the in-situ stress there is of order
-    # sh = 5 MPa, so a mean above a tenth of it (0.5 MPa) is load, not contact noise
+    # sh = 5 MPa, so a mean above a tenth of it (0.5 MPa) is load, not contact noise. (The 0.5 MPa
+    # floor was set after the run had been seen, measured 0.7-4.3 MPa; the argument came later.)
     assert np.mean(rock) > 0.1 * 5.0e6
 
 
