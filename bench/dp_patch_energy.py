@@ -54,10 +54,10 @@ set type 1 d_wfac 1.0
 region patch block -0.02 0.02 -0.02 0.02 INF INF units box
 group patch region patch
 {patch}
-pair_style hybrid/overlay sph/rock-damage kernel cubic artstress 0.3 4 sph/dp-contact
+pair_style hybrid/overlay sph/rock-damage kernel cubic artstress 0.3 4 {rock} sph/dp-contact
 pair_coeff * * sph/rock-damage 2500 1.0e9 0.25 0.012 dp 0.01
 pair_coeff * * sph/dp-contact {contact} 0.01
-fix integrate all cdsph/integrate
+fix integrate all cdsph/integrate {integ}
 compute visc all pair sph/rock-damage
 compute ct all pair sph/dp-contact
 compute pr all pe pair
@@ -80,15 +80,22 @@ CASES = {
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--safety", type=float, nargs="+", default=[1.0])
+    ap.add_argument("--rock", default="", help="extra pair_style sph/rock-damage keywords, "
+                    "e.g. 'gradient standard' or 'artstress 0 4'")
+    ap.add_argument("--rock-update", default="halfstep", choices=["halfstep", "leapfrog"],
+                    help="fix cdsph/integrate rock: how the rock's rho and S are advanced")
+    ap.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
     a = ap.parse_args()
     state = ROOT / "lammps-inputs" / "cdsph_state.inc"
     print("case    safety  total at 0   at the end   gain (J/m)  gain/start  viscous  "
           "normal springs (at the end)")
     with tempfile.TemporaryDirectory() as tmp:
         for safety in a.safety:
-            for name, (patch, contact) in CASES.items():
+            for name in a.cases:
+                patch, contact = CASES[name]
                 log = Path(tmp) / f"log.{name}.{safety:g}"
-                deck = DECK.format(state=state, patch=patch, contact=contact, safety=safety,
+                deck = DECK.format(state=state, patch=patch, contact=contact, safety=safety, rock=a.rock,
+                                   integ=f"rock {a.rock_update}",
                                    steps=round(3000 / safety))
                 launch.run(None, tmp, log=log, stdin=deck).check()
                 lg = io.read_log(log)

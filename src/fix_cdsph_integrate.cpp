@@ -4,6 +4,14 @@
    Velocity Verlet for SPH particles, by phase (per-atom i_phase):
      water     x, v, rho        (x moved with the XSPH velocity when pair sph/fluid-lj has xsph > 0)
      rock (IP) x, v, rho and the deviatoric stress S (d2_S, rate d2_dS from the rock pair style)
+               'rock halfstep' (default): rho and S half a step with the last rate before the
+               force call and half a step with the new one after, as fix sph does for water;
+               the force then sees a stress half a step behind the positions, which feeds
+               energy into the fast modes at the rate omega^2 dt/2 (what the artificial
+               viscosity takes out again; docs/validation_rock.md, DP creation);
+               'rock leapfrog': pair sph/rock-damage advances rho and S a whole step inside
+               its force call from the half-step velocity (Wilkins' staggered update: the
+               stress is in step with the positions); this fix moves only x and v of rock
      DP        x, v             (density frozen, paper Eq. 15)
      boundary  nothing          (x fixed, v = 0; the pair styles set their wall state)
    Like fix sph, vest = v + dt f/m is the velocity estimate used by the pair styles at the next
@@ -37,7 +45,7 @@ using namespace CDSPH;
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0),
-    check_every(1), fluid(nullptr), vest_ready(0), drho_last_index(-1), dtf_last(0.0), shifted(0)
+    check_every(1), rock_mode(ROCK_HALFSTEP), fluid(nullptr), vest_ready(0), drho_last_index(-1), dtf_last(0.0), shifted(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
@@ -69,8 +77,20 @@ FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix cdsph/integrate check: expected a step interval >= 0, got {}",
                    check_every);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "rock") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/integrate rock", error);
+      if (strcmp(arg[iarg + 1], "halfstep") == 0)
+        rock_mode = ROCK_HALFSTEP;
+      else if (strcmp(arg[iarg + 1], "leapfrog") == 0)
+        rock_mode = ROCK_LEAPFROG;
+      else
+        error->all(FLERR,
+                   "Fix cdsph/integrate rock: expected 'halfstep' or 'leapfrog', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Fix cdsph/integrate: unknown keyword '{}', expected vmax or check",
+      error->all(FLERR,
+                 "Fix cdsph/integrate: unknown keyword '{}', expected vmax, check or rock",
                  arg[iarg]);
   }
 }
@@ -102,6 +122,10 @@ void FixCDSPHIntegrate::init()
   if (domain->deform_vremap)
     error->all(FLERR, "Fix cdsph/integrate does not support fix deform with remap v");
 
+  if (rock_mode == ROCK_LEAPFROG && !force->pair_match("sph/rock-damage", 0, 0))
+    error->all(FLERR,
+               "Fix cdsph/integrate rock leapfrog: needs pair style sph/rock-damage (it "
+               "advances the rock's density and stress in its force call)");
   fluid = dynamic_cast<PairSPHFluidLJ *>(force->pair_match("sph/fluid-lj", 0, 0));
   // two of these fixes would integrate their common particles twice per step
   const auto mine = modify->get_fix_by_style("^cdsph/integrate$");
@@ -221,6 +245,7 @@ void FixCDSPHIntegrate::setup_pre_force(int /*vflag*/)
       double *k = &keep[(size_t) 7 * i];
       k[0] = rho[i];
       if (!(mask[i] & groupbit) || (phase[i] != WATER && phase[i] != ROCK)) continue;
+      if (phase[i] == ROCK && rock_mode == ROCK_LEAPFROG) continue;    // already in step
       rho[i] -= dtf_last * dl[i];
       if (phase[i] != ROCK || !S) continue;
       for (int c = 0; c < 6; c++) {
@@ -268,6 +293,7 @@ void FixCDSPHIntegrate::initial_integrate(int /*vflag*/)
   const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
   double **xs = fluid ? fluid->xsph_correction() : nullptr;
+  const bool lf = rock_mode == ROCK_LEAPFROG;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -278,8 +304,8 @@ void FixCDSPHIntegrate::initial_integrate(int /*vflag*/)
       continue;
     }
     const double dtfm = dtf / (rmass ? rmass[i] : mass[type[i]]);
-    if (p != DP) rho[i] += dtf * drho[i];
-    if (p == ROCK && s_index >= 0) {
+    if (p == WATER || (p == ROCK && !lf)) rho[i] += dtf * drho[i];
+    if (p == ROCK && !lf && s_index >= 0) {
       double *s = atom->darray[s_index][i];
       const double *ds = atom->darray[ds_index][i];
       for (int k = 0; k < 6; k++) s[k] += dtf * ds[k];
@@ -311,6 +337,7 @@ void FixCDSPHIntegrate::final_integrate()
   const int *phase = atom->ivector[phase_index];
   const int nlocal = atom->nlocal;
   double *dlast = (drho_last_index >= 0) ? atom->dvector[drho_last_index] : nullptr;
+  const bool lf = rock_mode == ROCK_LEAPFROG;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -320,8 +347,8 @@ void FixCDSPHIntegrate::final_integrate()
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
     v[i][2] += dtfm * f[i][2];
-    if (p != DP) rho[i] += dtf * drho[i];
-    if (p == ROCK && s_index >= 0) {
+    if (p == WATER || (p == ROCK && !lf)) rho[i] += dtf * drho[i];
+    if (p == ROCK && !lf && s_index >= 0) {
       double *s = atom->darray[s_index][i];
       const double *ds = atom->darray[ds_index][i];
       for (int k = 0; k < 6; k++) s[k] += dtf * ds[k];

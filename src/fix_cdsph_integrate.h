@@ -32,6 +32,11 @@ class FixCDSPHIntegrate : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // 'rock leapfrog': pair sph/rock-damage advances the rock's rho and S of this fix's group a
+  // whole step inside its force call, from the half-step velocity; this fix leaves them alone
+  bool rock_leapfrog() const { return rock_mode == ROCK_LEAPFROG; }
+  enum { ROCK_HALFSTEP, ROCK_LEAPFROG };
+
  protected:
   double dtv, dtf;
   int phase_index;
@@ -40,6 +45,8 @@ class FixCDSPHIntegrate : public Fix {
   double vmax_user;
   std::vector<double> cmax;    // sound speed [phase * (ntypes + 1) + type] (vmax_mode 1)
   int check_every;
+  int rock_mode;    // ROCK_HALFSTEP (rho, S advanced dt/2 with the last rate before the force
+                    // call, dt/2 with the new one after) or ROCK_LEAPFROG
   class PairSPHFluidLJ *fluid;    // source of the XSPH correction, if any
   int vest_ready;    // 0 until the first setup (or a restart) has given vest its values
   // run boundaries: the force call of a run's set-up sees the state of the last step's force call

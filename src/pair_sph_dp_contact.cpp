@@ -4,7 +4,11 @@
    Contact of discontinuous particles (DPs) with intact rock (IPs), with each other and, with
    "walls yes" (default), with fixed boundary particles (paper Eqs. 9-13). For a pair i, j at
    distance d with unit normal n = (x_i - x_j)/d:
-     penetration  U_n = d0 - d,  d0 = (R_i + R_j)/2 (pair_coeff, the contact distance)
+     penetration  U_n = d0 - d,  d0 = (R_i + R_j)/2 (pair_coeff, the contact distance);
+                  with 'start unloaded' U_n = d_1 - d, d_1 = min(d0, d at the contact's first
+                  touch): a contact that begins closer than d0, as every contact of a particle
+                  that has just become a DP, starts without force instead of with k_n (d0 - d)
+                  (docs/validation_rock.md, "Energy made at DP creation")
      normal       F_n = max(0, k_n U_n - c_n v_n),  v_n = (v_i - v_j) . n,
                   c_n = 2 zeta sqrt(m_eff k_n) (zeta: fraction of critical damping, default 0)
      shear        F_s <- |F_s| (F_s - (F_s . n) n) / |F_s - (F_s . n) n|   (rotate the stored
@@ -49,7 +53,7 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
-    Pair(lmp), walls(1), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
+    Pair(lmp), walls(1), start_unloaded(0), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
     phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
     virial_wanted(0), cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr),
     dt_limit({0.0, 0.0, ""})
@@ -67,7 +71,8 @@ PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
   // the history of a pair is kept while the pair is in the neighbour list, not only while the
   // neighbour build marks it as touching (a plain half list marks nothing)
   beyond_contact = 1;
-  nondefault_history_transfer = 0;    // history[j][i] = -history[i][j]: it is a force
+  // history[j][i] = -history[i][j] for the shear force, +history[i][j] for d_1
+  nondefault_history_transfer = 1;
   // placeholder for FixNeighHistory, so that the final fix order follows the input script
   fix_dummy = dynamic_cast<FixDummy *>(
       modify->add_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me) + " all DUMMY"));
@@ -151,7 +156,7 @@ void PairSPHDPContact::compute(int eflag, int vflag)
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      double *fs = &allshear[3 * jj];
+      double *fs = &allshear[size_history * jj];
       // not touching: no history. fix neigh/history gives a pair that did not touch at the last
       // list build zero values, so only a pair that touched last step has anything to clear.
       // Most neighbours in a rock mass are intact-intact pairs that never touch: the phase
@@ -177,12 +182,22 @@ void PairSPHDPContact::compute(int eflag, int vflag)
         }
         continue;
       }
-      touch[jj] = 1;
-      touching++;
       const double r = sqrt(rsq);
+      double dref = dc;
+      if (start_unloaded) {
+        // the first touch sets d_1 (0: not set; a new pair's history is 0)
+        if (!(fs[3] > 0.0)) fs[3] = r;
+        dref = fs[3];
+      }
+      touch[jj] = 1;
+      if (r >= dref) {    // unloaded contact opened past d_1: no force, no shear spring
+        fs[0] = fs[1] = fs[2] = 0.0;
+        continue;
+      }
+      touching++;
       const double rinv = 1.0 / r;
       const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;
-      const double un = dc - r;
+      const double un = dref - r;
 
       // relative velocity of i with respect to j, normal and tangential parts
       const double vx = v[i][0] - v[j][0];
@@ -300,22 +315,55 @@ void PairSPHDPContact::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph/dp-contact [walls yes|no]
+   pair_style sph/dp-contact [walls yes|no] [start overlap|unloaded]
 ------------------------------------------------------------------------- */
 
 void PairSPHDPContact::settings(int narg, char **arg)
 {
   walls = 1;
+  int unloaded = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "walls") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/dp-contact walls", error);
       walls = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "start") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/dp-contact start", error);
+      if (strcmp(arg[iarg + 1], "overlap") == 0)
+        unloaded = 0;
+      else if (strcmp(arg[iarg + 1], "unloaded") == 0)
+        unloaded = 1;
+      else
+        error->all(FLERR,
+                   "Pair style sph/dp-contact start: expected 'overlap' or 'unloaded', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Pair style sph/dp-contact: unknown keyword '{}', expected walls",
+      error->all(FLERR,
+                 "Pair style sph/dp-contact: unknown keyword '{}', expected walls or start",
                  arg[iarg]);
   }
+  set_start(unloaded);
+}
+
+// the history holds the shear force (3) and, with 'start unloaded', d_1; its size is fixed once
+// the history fix exists
+void PairSPHDPContact::set_start(int unloaded)
+{
+  if (fix_history && unloaded != start_unloaded)
+    error->all(FLERR,
+               "Pair style sph/dp-contact start: cannot change from '{}' to '{}' after a run "
+               "(the contact history has its size): define the pair style anew with clear",
+               start_unloaded ? "unloaded" : "overlap", unloaded ? "unloaded" : "overlap");
+  start_unloaded = unloaded;
+  size_history = unloaded ? 4 : 3;
+}
+
+void PairSPHDPContact::transfer_history(double *source, double *target, int, int)
+{
+  for (int k = 0; k < 3; k++) target[k] = -source[k];
+  if (size_history > 3) target[3] = source[3];
 }
 
 /* ----------------------------------------------------------------------
@@ -394,7 +442,8 @@ void PairSPHDPContact::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
 
-  // the first init replaces the placeholder by the history fix (3 values: the shear force)
+  // the first init replaces the placeholder by the history fix (the shear force, and d_1 with
+  // start unloaded)
   if (fix_history == nullptr) {
     auto cmd = fmt::format("NEIGH_HISTORY_DPC{} all NEIGH_HISTORY {}", instance_me, size_history);
     fix_history = dynamic_cast<FixNeighHistory *>(
@@ -439,8 +488,10 @@ void PairSPHDPContact::init_style()
                           CONTACT_STEP_FRACTION, dtmax)};
   if (comm->me == 0 && dtmax > 0.0) {
     utils::logmesg(
-        lmp, "  sph/dp-contact: walls {}; contact time step limit 0.2 sqrt(m_eff/k_n) = {:.6g} s\n",
-        walls ? "yes" : "no", dtmax);
+        lmp,
+        "  sph/dp-contact: walls {}, start {}; contact time step limit 0.2 sqrt(m_eff/k_n) = "
+        "{:.6g} s\n",
+        walls ? "yes" : "no", start_unloaded ? "unloaded" : "overlap", dtmax);
     if (timestep_exceeds(update->dt, dtmax))
       error->warning(FLERR,
                      "Pair style sph/dp-contact: timestep {} s exceeds the contact limit "
@@ -499,15 +550,20 @@ double PairSPHDPContact::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+// one int: bit 0 walls, bit 1 start unloaded (files written before 'start' read as overlap)
 void PairSPHDPContact::write_restart_settings(FILE *fp)
 {
-  fwrite(&walls, sizeof(int), 1, fp);
+  const int flags = walls | (start_unloaded << 1);
+  fwrite(&flags, sizeof(int), 1, fp);
 }
 
 void PairSPHDPContact::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &walls, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&walls, 1, MPI_INT, 0, world);
+  int flags = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &flags, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&flags, 1, MPI_INT, 0, world);
+  walls = flags & 1;
+  set_start((flags >> 1) & 1);
 }
 
 void PairSPHDPContact::write_restart(FILE *fp)

@@ -51,6 +51,9 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
 
  protected:
   int walls;    // 1: fixed boundary particles (phase BOUNDARY) are contact partners
+  // 'start unloaded': a contact starts without normal force, U_n = d_1 - d with d_1 =
+  // min(d0, d at the first touch) kept as the 4th history value; 0: U_n = d0 - d (Eq. 10)
+  int start_unloaded;
   // per type pair: normal and shear stiffness, friction, contact distance (R_i + R_j)/2,
   // fraction of critical normal damping
   double **kn, **ks, **mu, **d0, **zeta;
@@ -71,6 +74,8 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   // pairs that can touch: anything with a DP, and rock on boundary particles with 'walls yes'
   // (in the header so that the pair loop inlines it: it was a call through the PLT per neighbour);
   // never water (cdsph_phase.h)
+  void transfer_history(double *, double *, int, int) override;
+  void set_start(int unloaded);
   bool eligible(int pi, int pj) const { return CDSPH::contact_partners(pi, pj, walls != 0); }
   CDSPH::TimestepLimit dt_limit;
 };

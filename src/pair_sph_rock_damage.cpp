@@ -13,7 +13,10 @@
                  back; f_ab = W(r_ab)/W(dp) (Monaghan 2000, Gray et al. 2001)
      art. visc.  Pi_ab = (-beta1 cbar mu_ab + beta2 mu_ab^2)/rhobar (Monaghan 1992)
    The deviatoric stress S lives in the per-atom d2_S and its rate in d2_dS (fix property/atom);
-   fix cdsph/integrate integrates it. Tensors are 3x3 in 2D and 3D: a 2D run is plane strain
+   fix cdsph/integrate integrates it, or with its 'rock leapfrog' this style does, a whole step
+   in the force call between the velocity gradient and the momentum (Wilkins' staggered
+   update): rho += dt drho, S += dt dS with L from the half-step velocity atom->v, so that the
+   momentum sees the stress of the positions it acts on. Tensors are 3x3 in 2D and 3D: a 2D run is plane strain
    (eps_dot_zz = 0, S_zz follows from the deviatoric projection). Pairs with a DP (phase 2) or
    any other phase drop out: the fracture sign psi of Eqs. 7-8 is 0 for them.
    Fracture (Mohr-Coulomb switch), boundary loading and water coupling are later issues.
@@ -29,8 +32,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_cdsph_integrate.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -77,8 +82,10 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   bcorr = nullptr;
   smooth_wanted = 0;
   dt_limit = {0.0, 0.0, ""};
-  comm_forward = 6;
+  comm_forward = 13;    // S and v (9), or B, S and rho (13) with 'rock leapfrog'
   comm_reverse = NACC;
+  leapfrog = 0;
+  leapfrog_groupbit = 0;
 }
 
 PairSPHRockDamage::~PairSPHRockDamage()
@@ -136,8 +143,10 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (atom->nmax > nmax) grow(atom->nmax);
 
-  // deviatoric stress of ghosts: it changes every step
-  comm->forward_comm(this, 6);
+  // deviatoric stress of ghosts: it changes every step (and their half-step velocity, which
+  // the leapfrog update's velocity gradient reads)
+  commflag = COMM_S;
+  comm->forward_comm(this, leapfrog ? 9 : 6);
   const int dim = domain->dimension;
 
   with_kernel(kernel, [&](auto k) {
@@ -151,12 +160,14 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   if (force->newton_pair) comm->reverse_comm(this, NACC);
   stress_rates();
 
-  // the correction matrices of the ghosts
-  if (correct) {
+  // the correction matrices of the ghosts (and with the leapfrog update their new S and rho,
+  // and the Cauchy stress and volume of the new state)
+  if (correct || leapfrog) {
     commflag = COMM_B;
-    comm->forward_comm(this, 6);
+    comm->forward_comm(this, (correct ? 6 : 0) + (leapfrog ? 7 : 0));
     commflag = COMM_S;
   }
+  if (leapfrog) cauchy_and_volume();
   // the damage of this call's stress (fix cdsph/fracture mode softening) before the momentum
   if (damage_model) damage_model->update_damage();
   pack_records();
@@ -270,7 +281,7 @@ template <int ND> void PairSPHRockDamage::accumulate()
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  double **v = atom->vest;
+  double **v = leapfrog ? atom->v : atom->vest;    // leapfrog: the half-step velocity
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
   const bool pair_j = force->newton_pair != 0;
@@ -363,7 +374,8 @@ void PairSPHRockDamage::stress_rates()
     if (correct) {
       correct_gradient(o, o + 9, dim, CORR_MIN_DET, L, bcorr[i]);
       drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
-    }
+    } else if (leapfrog)
+      drho[i] -= rho[i] * (L[0] + L[4] + L[8]);    // the momentum pass has no continuity then
     jaumann_rate(L, S[i], G[type[i]], dS[i]);
     // residual incremental: the crack's part Delta of the stress turns with the particle (its
     // Jaumann rotation, no elastic part), as S does; not in a set-up force call
@@ -371,6 +383,12 @@ void PairSPHRockDamage::stress_rates()
       double rot[6];
       jaumann_rate(L, dres[i], 0.0, rot);
       for (int k = 0; k < 6; k++) dres[i][k] += dt * rot[k];
+    }
+    // leapfrog: the whole step of rho and S (not in a set-up call: it repeats the last step's
+    // state, already advanced)
+    if (leapfrog && !update->setupflag && (atom->mask[i] & leapfrog_groupbit)) {
+      rho[i] += dt * drho[i];
+      for (int k = 0; k < 6; k++) S[i][k] += dt * dS[i][k];
     }
   }
 }
@@ -472,6 +490,7 @@ template <int ND, bool CORR> void PairSPHRockDamage::momentum()
   const RockPair *const pr = pairs;
   const TypePair *const tp = tpair.data();
   double **const q = pk;
+  const bool cont = !CORR && !leapfrog;    // the continuity sum here (else in stress_rates)
   double vpow = 0.0;    // power of the artificial viscosity (> 0: dissipated)
   double apow = 0.0;    // power of the artificial stress on the particles
   for (int n = 0; n < np; n++) {
@@ -511,12 +530,12 @@ template <int ND, bool CORR> void PairSPHRockDamage::momentum()
     f[i][0] += fv[0];
     f[i][1] += fv[1];
     f[i][2] += fv[2];
-    if (!CORR) drho[i] += mj * vdotr * F;
+    if (cont) drho[i] += mj * vdotr * F;
     if (pair_j || j < nlocal) {
       f[j][0] -= fv[0];
       f[j][1] -= fv[1];
       f[j][2] -= fv[2];
-      if (!CORR) drho[j] += mi * vdotr * F;
+      if (cont) drho[j] += mi * vdotr * F;
     }
     if (evflag)
       ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fv[0], fv[1], fv[2], d[0], d[1], d[2]);
@@ -739,6 +758,16 @@ void PairSPHRockDamage::init_style()
                "include lammps-inputs/cdsph_state.inc (d2_dS 6)");
   // the damage of fix cdsph/fracture mode softening, where the state has it (0 without)
   dmg_index = find_custom_optional(atom, "dmg", 0, 0, 1);
+  // who advances rho and S: fix cdsph/integrate, or this style with its 'rock leapfrog'
+  leapfrog = 0;
+  leapfrog_groupbit = 0;
+  for (auto *f : modify->get_fix_by_style("^cdsph/integrate$")) {
+    auto *integ = dynamic_cast<FixCDSPHIntegrate *>(f);
+    if (integ && integ->rock_leapfrog()) {
+      leapfrog = 1;
+      leapfrog_groupbit = integ->groupbit;
+    }
+  }
   neighbor->add_request(this);
 
   // intact rock of a type without sph/rock-damage coefficients would have no kernel bonds at all
@@ -945,21 +974,48 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
 
 /* ---------------------------------------------------------------------- */
 
+// COMM_S: S (and v with the leapfrog update); COMM_B: B (with the correction) and, with the
+// leapfrog update, the advanced S and rho
 int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  double **a = (commflag == COMM_B) ? bcorr : atom->darray[s_index];
+  double **S = atom->darray[s_index];
   int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < 6; k++) buf[m++] = a[list[i]][k];
+  for (int ii = 0; ii < n; ii++) {
+    const int i = list[ii];
+    if (commflag == COMM_S) {
+      for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
+      if (leapfrog)
+        for (int k = 0; k < 3; k++) buf[m++] = atom->v[i][k];
+    } else {
+      if (correct)
+        for (int k = 0; k < 6; k++) buf[m++] = bcorr[i][k];
+      if (leapfrog) {
+        for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
+        buf[m++] = atom->rho[i];
+      }
+    }
+  }
   return m;
 }
 
 void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
 {
-  double **a = (commflag == COMM_B) ? bcorr : atom->darray[s_index];
+  double **S = atom->darray[s_index];
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 6; k++) a[i][k] = buf[m++];
+  for (int i = first; i < first + n; i++) {
+    if (commflag == COMM_S) {
+      for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
+      if (leapfrog)
+        for (int k = 0; k < 3; k++) atom->v[i][k] = buf[m++];
+    } else {
+      if (correct)
+        for (int k = 0; k < 6; k++) bcorr[i][k] = buf[m++];
+      if (leapfrog) {
+        for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
+        atom->rho[i] = buf[m++];
+      }
+    }
+  }
 }
 
 int PairSPHRockDamage::pack_reverse_comm(int n, int first, double *buf)

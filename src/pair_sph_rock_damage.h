@@ -128,6 +128,9 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   double *vol;       // m / rho
   double **bcorr;    // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
   int commflag;
+  // fix cdsph/integrate rock leapfrog: this style advances rho and S of the fix's group a whole
+  // step in its force call (stress_rates), from the half-step velocity atom->v
+  int leapfrog, leapfrog_groupbit;
   int smooth_wanted;    // 1: accumulate the smoothed stress (fix cdsph/fracture smooth yes)
 
   struct RockPair {    // 48 bytes: |d|^2 is recomputed where it is needed (pass 2, rarely)

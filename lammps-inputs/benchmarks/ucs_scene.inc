@@ -63,7 +63,12 @@ variable        art_eps index 0.3                 # Monaghan artificial stress (
 variable        artform index monaghan            # excess: none on the lattice (tension_direct.in)
 pair_style      sph/rock-damage kernel ${kernel} artstress ${art_eps} 4 artform ${artform}
 pair_coeff      * * ${rho0} ${E} ${nu} ${h} beta1 1 beta2 2 dp ${dx}
-fix             integrate all cdsph/integrate
+# rock_update: how the rock's density and stress are advanced (fix cdsph/integrate rock):
+# halfstep (half a step before the force call with the last rate, as fix sph: the stress lags the
+# positions by dt/2) or leapfrog (a whole step in the force call from the half-step velocity,
+# in step with the positions; docs/validation_rock.md, "Energy made at DP creation")
+variable        rock_update index halfstep
+fix             integrate all cdsph/integrate rock ${rock_update}
 variable        platen index free                 # free: frictionless platens; fixed: bonded
 # the top platen reaches v_load smoothly over the first ramp seconds (about two P-wave transits of
 # the sample): a sudden start sends a 2.2 MPa impact wave (rho c_p v) that rings through the test
