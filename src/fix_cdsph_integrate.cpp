@@ -45,7 +45,8 @@ using namespace CDSPH;
 
 FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), phase_index(-1), s_index(-1), ds_index(-1), vmax_mode(1), vmax_user(0.0),
-    check_every(1), rock_mode(ROCK_HALFSTEP), fluid(nullptr), vest_ready(0), drho_last_index(-1), dtf_last(0.0), shifted(0)
+    check_every(1), rock_mode(ROCK_HALFSTEP), fluid(nullptr), vest_ready(0), drho_last_index(-1),
+    dtf_last(0.0), shifted(0)
 {
   if (!atom->rho_flag || !atom->vest_flag)
     error->all(FLERR, "Fix cdsph/integrate requires atom_style sph (per-atom rho, drho, vest)");
@@ -84,13 +85,11 @@ FixCDSPHIntegrate::FixCDSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "leapfrog") == 0)
         rock_mode = ROCK_LEAPFROG;
       else
-        error->all(FLERR,
-                   "Fix cdsph/integrate rock: expected 'halfstep' or 'leapfrog', got '{}'",
+        error->all(FLERR, "Fix cdsph/integrate rock: expected 'halfstep' or 'leapfrog', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR,
-                 "Fix cdsph/integrate: unknown keyword '{}', expected vmax, check or rock",
+      error->all(FLERR, "Fix cdsph/integrate: unknown keyword '{}', expected vmax, check or rock",
                  arg[iarg]);
   }
 }
@@ -270,7 +269,7 @@ void FixCDSPHIntegrate::setup(int /*vflag*/)
   for (int i = 0; i < atom->nlocal; i++) {
     const double *k = &keep[(size_t) 7 * i];
     rho[i] = k[0];
-    if (S && (mask[i] & groupbit) && phase[i] == ROCK)
+    if (S && (mask[i] & groupbit) && phase[i] == ROCK && rock_mode != ROCK_LEAPFROG)
       for (int c = 0; c < 6; c++) S[i][c] = k[1 + c];
   }
   shifted = 0;

@@ -53,9 +53,9 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
-    Pair(lmp), walls(1), start_unloaded(0), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr), zeta(nullptr),
-    phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr), ncontact(0.0),
-    virial_wanted(0), cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr),
+    Pair(lmp), walls(1), start_unloaded(0), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr),
+    zeta(nullptr), phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr),
+    ncontact(0.0), virial_wanted(0), cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr),
     dt_limit({0.0, 0.0, ""})
 {
   comm_reverse = 6;    // contact_virial()
@@ -183,6 +183,14 @@ void PairSPHDPContact::compute(int eflag, int vflag)
         continue;
       }
       const double r = sqrt(rsq);
+      // a set-up force call repeats the last step's state and must leave the history as that
+      // step left it (the next step rotates and increments it): it works on a copy. Rotating
+      // the stored force in set-up too once made split runs differ from one run by 2e-7 dx
+      double copy[4];
+      if (!shearupdate) {
+        for (int k = 0; k < size_history; k++) copy[k] = fs[k];
+        fs = copy;
+      }
       double dref = dc;
       if (start_unloaded) {
         // the first touch sets d_1 (0: not set; a new pair's history is 0)
@@ -340,8 +348,7 @@ void PairSPHDPContact::settings(int narg, char **arg)
                    arg[iarg + 1]);
       iarg += 2;
     } else
-      error->all(FLERR,
-                 "Pair style sph/dp-contact: unknown keyword '{}', expected walls or start",
+      error->all(FLERR, "Pair style sph/dp-contact: unknown keyword '{}', expected walls or start",
                  arg[iarg]);
   }
   set_start(unloaded);

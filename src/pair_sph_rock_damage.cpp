@@ -491,8 +491,8 @@ template <int ND, bool CORR> void PairSPHRockDamage::momentum()
   const TypePair *const tp = tpair.data();
   double **const q = pk;
   const bool cont = !CORR && !leapfrog;    // the continuity sum here (else in stress_rates)
-  double vpow = 0.0;    // power of the artificial viscosity (> 0: dissipated)
-  double apow = 0.0;    // power of the artificial stress on the particles
+  double vpow = 0.0;                       // power of the artificial viscosity (> 0: dissipated)
+  double apow = 0.0;                       // power of the artificial stress on the particles
   for (int n = 0; n < np; n++) {
     const RockPair &p = pr[n];
     const int i = p.i, j = p.j;

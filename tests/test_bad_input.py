@@ -177,6 +177,9 @@ DP = [
     (DS + "walls 2", word("2", "boolean")),
     (DS + "yes", "Pair style sph/dp-contact: unknown keyword 'yes', expected walls"),
     (DS + "walls no 1", "Pair style sph/dp-contact: unknown keyword '1', expected walls"),
+    (DS + "start", missing("pair_style sph/dp-contact start")),
+    (DS + "start loaded",
+     "Pair style sph/dp-contact start: expected 'overlap' or 'unloaded', got 'loaded'"),
     (DC + "1e6 -1e6 0.2 0.01",
      "Pair coeff sph/dp-contact: shear stiffness ks must be >= 0, got -1e6"),
     (DC + "stiff 1e6 0.2 0.01", word("stiff")),
@@ -210,7 +213,7 @@ DP = [
 
 FI = "fix i all cdsph/integrate "
 WATER1 = "set type 1 i_phase 0\nset type 1 sph/rho 1000\n"
-INTEGRATE_UNKNOWN = "Fix cdsph/integrate: unknown keyword '{}', expected vmax or check"
+INTEGRATE_UNKNOWN = "Fix cdsph/integrate: unknown keyword '{}', expected vmax, check or rock"
 INTEGRATE = [
     (FI + "vmax", missing("fix cdsph/integrate vmax")),
     (FI + "vmax 0",
@@ -225,6 +228,11 @@ INTEGRATE = [
     (FI + "10", INTEGRATE_UNKNOWN.format("10")),
     (FI + "vmax 10 20", INTEGRATE_UNKNOWN.format("20")),
     (FI + "vmax sound check 1 vmax", missing("fix cdsph/integrate vmax")),
+    (FI + "rock", missing("fix cdsph/integrate rock")),
+    (FI + "rock wilkins",
+     "Fix cdsph/integrate rock: expected 'halfstep' or 'leapfrog', got 'wilkins'"),
+    (PHASE + FI + "rock leapfrog\n" + ATOMS + WATER1 + "run 0",
+     "Fix cdsph/integrate rock leapfrog: needs pair style sph/rock-damage"),
     (FI + "\n" + RUN, "Fix cdsph/integrate requires the per-atom integer vector 'phase'"),
     ("fix state all property/atom d_phase\n" + FI + "\n" + RUN,
      "Fix cdsph/integrate requires the per-atom integer vector 'phase'"),

@@ -198,9 +198,11 @@ def test_restart_mid_stick_continues(tmp_path):
     0.05 s, written to a restart file and continued to 0.15 s. fix NEIGH_HISTORY's per-atom record
     brings the shear forces back ("Resetting peratom fix info ... NEIGH_HISTORY"), and the
     continuation equals the same script run twice in one process bit for bit. Against a single
-    uninterrupted run the state differs by 1e-9 m (2e-7 dx): a run boundary itself (setup)
-    changes something we have not found; 1e-7 m is the stated bound. Without the history the block
-    would slip again (the shear springs reload from zero: 0.2 mm at the start)."""
+    uninterrupted run the state differed by 1e-9 m (2e-7 dx) before fix cdsph/integrate took the
+    set-up call's rho and S back by the last half step (d_drho_last); measured 5.7e-16 m on
+    2026-12-15 (with and without the contact's set-up call working on a copy of the history),
+    and the bound, 1e-7 m before, is 1e-12 m since that measurement. Without the history the
+    block would slip again (the shear springs reload from zero: 0.2 mm at the start)."""
     _stick_run(tmp_path, "full", {"t_end": 0.15, "write_dump": 1})
     nfull = int(re.findall(r"for (\d+) steps", (tmp_path / "full" / "log.lammps").read_text())[-1])
     _stick_run(tmp_path, "half", {"t_end": 0.05, "write_restart": 1})
@@ -209,7 +211,7 @@ def test_restart_mid_stick_continues(tmp_path):
     p = run_lmp(None, tmp_path / "cont", stdin=cont)
     assert re.search(r"fix style: NEIGH_HISTORY, fix ID: NEIGH_HISTORY_DPC\d", p.stdout)
     a, b = _dump(tmp_path / "full.dump"), _dump(tmp_path / "cont.dump")
-    assert np.abs(a - b)[:, 1:3].max() < 1e-7
+    assert np.abs(a - b)[:, 1:3].max() < 1e-12
     # two runs in one process: bit for bit the restart's answer
     deck = (BENCH / "sliding_block.in").read_text().replace(
         "run             ${nsteps}\n", f"run             ${{nsteps}}\nrun             {nfull} upto\n")
@@ -232,7 +234,7 @@ BASE = error_box(2)
     ("pair_style sph/dp-contact walls maybe",
      "Expected boolean parameter instead of 'maybe' in input script or data file"),
     ("pair_style sph/dp-contact stiff 1",
-     "Pair style sph/dp-contact: unknown keyword 'stiff', expected walls"),
+     "Pair style sph/dp-contact: unknown keyword 'stiff', expected walls or start"),
     ("pair_style sph/dp-contact\npair_coeff * * 1e6 1e6 0.2",
      "Illegal pair_coeff sph/dp-contact (I J kn ks mu d0) command: missing argument"),
     ("pair_style sph/dp-contact\npair_coeff * * -1e6 1e6 0.2 0.01",

@@ -357,7 +357,7 @@ BASE = error_box(2)
     ("fix int all cdsph/integrate vmax -3",
      "Fix cdsph/integrate vmax: expected 'sound', 'off' or a speed > 0 (m/s), got -3"),
     ("fix int all cdsph/integrate speed 3",
-     "Fix cdsph/integrate: unknown keyword 'speed', expected vmax or check"),
+     "Fix cdsph/integrate: unknown keyword 'speed', expected vmax, check or rock"),
     ("fix int all cdsph/integrate check", "Illegal fix cdsph/integrate check command: missing argument"),
     # an unknown phase: the pair styles would skip it and the integrator alone move it (issue 18)
     ("fix state all property/atom i_phase ghost yes\ncreate_atoms 1 single 0.5 0.5 0\nmass * 1\n"
