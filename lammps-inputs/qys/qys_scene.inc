@@ -233,8 +233,14 @@ if "${nbands} == 3" then &
   "group rock_mid intersect rock shell_atoms" &
   "fix bedding_mid rock_mid cdsph/eps type 7 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxm) $(0.5*v_L+0.25*v_dxm)"
 
+# rock_update halfstep|leapfrog (fix cdsph/integrate rock) and contact_start overlap|unloaded
+# (pair sph/dp-contact start): the scheme of the paper and of the numbers in docs/qys.md, or the
+# one that keeps the energy where rock particles become DPs (docs/validation_rock.md, "Energy made
+# at DP creation"; measured on the QYS scene in docs/qys.md)
+variable        rock_update index halfstep
+variable        contact_start index overlap
 pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
-                sph/dp-contact sph/fluid-lj kernel cubic delta 0.1
+                sph/dp-contact start ${contact_start} sph/fluid-lj kernel cubic delta 0.1
 if "${dx_fine} > 0" then "include qys_windows_pairs.inc" else &
   "pair_coeff * * sph/rock-damage ${rho_r} ${E1} ${nu1} ${h} beta1 1 beta2 2 dp ${dx}" &
   "pair_coeff 2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 dp ${dx}" &
@@ -243,7 +249,7 @@ if "${dx_fine} > 0" then "include qys_windows_pairs.inc" else &
   "pair_coeff * 3 sph/dp-contact 0 0 0 ${dx}"
 # water: the pairs with water only (the rock pairs keep the rock's cutoff)
 pair_coeff      * 3 sph/fluid-lj 1000.0 ${c0w} ${hwf} r0 ${dxw}
-fix             integrate all cdsph/integrate
+fix             integrate all cdsph/integrate rock ${rock_update}
 fix             grav all gravity 9.81 vector 0 -1 0
 if "${dx_fine} > 0" then "variable coarse_strength string 'strength 4 ${c1} ${phi1} ${sigt1} strength 5 ${c2} ${phi2} ${sigt2}'" &
   else "variable coarse_strength string ''"
