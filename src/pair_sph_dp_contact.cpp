@@ -100,6 +100,34 @@ PairSPHDPContact::~PairSPHDPContact()
   }
 }
 
+// a pair that no longer touches has no history: its shear force (and d_1) go
+static inline void forget(int &touch, double *fs, int n)
+{
+  if (!touch) return;
+  touch = 0;
+  for (int k = 0; k < n; k++) fs[k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the contact virial for compute cdsph/atom, local and ghost rows, zeroed for this force call;
+   nullptr when no compute asks for it
+------------------------------------------------------------------------- */
+
+double **PairSPHDPContact::clear_contact_virial()
+{
+  if (!virial_wanted) return nullptr;
+  const int nall = atom->nlocal + atom->nghost;
+  if (atom->nmax > cvir_max) {
+    cvir_max = atom->nmax;
+    memory->destroy(cvir);
+    memory->create(cvir, cvir_max, 6, "pair:cvir");
+  }
+  if (nall > 0) memset(&cvir[0][0], 0, sizeof(double) * 6 * nall);
+  cvir_step = update->ntimestep;
+  cvir_summed = 0;
+  return cvir;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairSPHDPContact::compute(int eflag, int vflag)
@@ -127,20 +155,7 @@ void PairSPHDPContact::compute(int eflag, int vflag)
   int **firsttouch = fix_history->firstflag;
   double **firstshear = fix_history->firstvalue;
 
-  // the contact virial for compute cdsph/atom, local and ghost rows
-  double **cv = nullptr;
-  if (virial_wanted) {
-    const int nall = nlocal + atom->nghost;
-    if (atom->nmax > cvir_max) {
-      cvir_max = atom->nmax;
-      memory->destroy(cvir);
-      memory->create(cvir, cvir_max, 6, "pair:cvir");
-    }
-    if (nall > 0) memset(&cvir[0][0], 0, sizeof(double) * 6 * nall);
-    cv = cvir;
-    cvir_step = update->ntimestep;
-    cvir_summed = 0;
-  }
+  double **cv = clear_contact_virial();
 
   int touching = 0;
   double slip = 0.0, damp = 0.0, shear = 0.0;    // losses and shear energy (compute pair)
@@ -162,10 +177,7 @@ void PairSPHDPContact::compute(int eflag, int vflag)
       // Most neighbours in a rock mass are intact-intact pairs that never touch: the phase
       // test comes first, before the coordinates are loaded
       if (!eligible(pi, phase[j])) {
-        if (touch[jj]) {
-          touch[jj] = 0;
-          fs[0] = fs[1] = fs[2] = 0.0;
-        }
+        forget(touch[jj], fs, size_history);
         continue;
       }
       const int jtype = type[j];
@@ -176,16 +188,12 @@ void PairSPHDPContact::compute(int eflag, int vflag)
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double dc = d0[itype][jtype];
       if (k_n == 0.0 || rsq >= dc * dc || rsq == 0.0) {
-        if (touch[jj]) {
-          touch[jj] = 0;
-          fs[0] = fs[1] = fs[2] = 0.0;
-        }
+        forget(touch[jj], fs, size_history);
         continue;
       }
       const double r = sqrt(rsq);
       // a set-up force call repeats the last step's state and must leave the history as that
-      // step left it (the next step rotates and increments it): it works on a copy. Rotating
-      // the stored force in set-up too once made split runs differ from one run by 2e-7 dx
+      // step left it (the next step rotates and increments it): it works on a copy
       double copy[4];
       if (!shearupdate) {
         for (int k = 0; k < size_history; k++) copy[k] = fs[k];

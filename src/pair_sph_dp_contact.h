@@ -76,6 +76,7 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   // never water (cdsph_phase.h)
   void transfer_history(double *, double *, int, int) override;
   void set_start(int unloaded);
+  double **clear_contact_virial();
   bool eligible(int pi, int pj) const { return CDSPH::contact_partners(pi, pj, walls != 0); }
   CDSPH::TimestepLimit dt_limit;
 };
