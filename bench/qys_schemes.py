@@ -10,7 +10,8 @@ this measures how much of the barrier's fast cracking belongs to them.
 
 Per run (one rank, under nice, outputs under runs/qys_schemes/): the cracked particles
 (cracks_tensile + cracks_shear of <out>.dat) at 2, 5, 10, 20, 50 and 100 ms after the
-excavation (the .dat's time), the DPs at the end (n_dp) and the probe's sigma_v at the end.
+excavation (the .dat's time), the DPs within the probe radius at the end (n_dp) and the probe's
+sigma_v at the end (compression positive).
 Measures; asserts nothing.
 """
 
@@ -56,7 +57,7 @@ def main():
     print(f"{a.deck} at dx {a.dx} m, t_end {a.t_end} s: cracked particles at t (ms) after the "
           "excavation")
     print("| rock_update | contact_start | " + " | ".join(f"{t * 1e3:g}" for t in times) +
-          " | DPs at the end | probe sigma_v at the end (MPa) |")
+          " | DPs at the probe at the end (n_dp) | probe sigma_v at the end (MPa) |")
     print("|---" * (len(times) + 4) + "|")
     outdir = ROOT / "runs" / "qys_schemes"
     for combo in a.combos:

@@ -12,8 +12,8 @@ creation"):
    with a dump). ``start unloaded`` starts each contact at the distance of its first touch.
 
 Tolerances: the conserved cases are measured at 0.05% (patch) and 0.3% (flawed sample) of the
-energy they hold or the work done, their bounds 0.5% and 1% (the issue's 2% balance with a
-margin); the cases that make energy are asserted beyond 5% and 20% of it (measured 10.5% and
+energy they hold or the work done (0.31% for the sample), their bounds 0.5% and 1% (the issue's
+2% balance with a margin); the cases that make energy are asserted beyond 5% and 20% of it (measured 10.5% and
 2,800%), so that each test also shows that the mechanism is there without its option.
 """
 
@@ -119,7 +119,7 @@ def test_flawed_sample_keeps_its_energy_account(tmp_path):
     -var flaw dry, dx 2 mm, 2 ms: cracks from the flaw tips, about 320 broken particles, many
     of them DPs) with the deck's defaults for softening (leapfrog, unloaded contacts): the
     platens' work equals the strain, kinetic, fracture, viscous, plastic and contact terms
-    within 1% of the work at every row (measured at most 0.3%). With the paper's contact start
+    within 1% of the work at every row (measured at most 0.31%). With the paper's contact start
     and the half step the DPs run away (residual -21,300 J/m against 761 J/m of work at 2 ms;
     asserted beyond 20% of the work)."""
     new = flawed(tmp_path, "new", {})

@@ -67,6 +67,8 @@ def test_sealed_cave_pressure_matches_the_closed_form(tmp_path, c0):
     ({"excavation": "gradual"}, "excavation gradual needs -var t_release T"),
     ({"excavation": "gradual", "t_release": -0.1}, "t_release must be > 0 s, got -0.1"),
     ({"excavation": "gradual", "t_release": 0}, "t_release must be > 0 s, got 0"),
+    ({"rock_update": "wilkins"}, "rock_update must be halfstep or leapfrog, got wilkins"),
+    ({"contact_start": "loaded"}, "contact_start must be overlap or unloaded, got loaded"),
 ])
 def test_bad_options_are_refused_by_name(tmp_path, extra, expected):
     """The deck stops (quit 1, before the box exists) and names the variable and what it

@@ -123,6 +123,16 @@ variable        faces index split                 # split (corners removed, each
                                                   # full (each face spans L + 2 pt, area L + 2 pt)
 variable        excavation index sudden           # insitu, sudden or gradual (header; docs/qys.md)
 variable        cave index sealed                 # sealed or head (header; docs/qys.md)
+# rock_update halfstep|leapfrog (fix cdsph/integrate rock) and contact_start overlap|unloaded
+# (pair sph/dp-contact start): the paper's scheme, that of the numbers in docs/qys.md, or the one
+# that keeps the energy where rock particles become DPs (docs/validation_rock.md, "Energy made at
+# DP creation"; on the QYS scene: docs/qys.md, "The time integrator")
+variable        rock_update index halfstep
+variable        contact_start index overlap
+if "${rock_update} != halfstep && ${rock_update} != leapfrog" then &
+  "print 'QYS deck: rock_update must be halfstep or leapfrog, got ${rock_update}'" "quit 1"
+if "${contact_start} != overlap && ${contact_start} != unloaded" then &
+  "print 'QYS deck: contact_start must be overlap or unloaded, got ${contact_start}'" "quit 1"
 if "${excavation} != insitu && ${excavation} != sudden && ${excavation} != gradual" then &
   "print 'QYS deck: excavation must be insitu, sudden or gradual, got ${excavation}'" "quit 1"
 if "${cave} != sealed && ${cave} != head" then "print 'QYS deck: cave must be sealed or head, got ${cave}'" "quit 1"
@@ -233,12 +243,6 @@ if "${nbands} == 3" then &
   "group rock_mid intersect rock shell_atoms" &
   "fix bedding_mid rock_mid cdsph/eps type 7 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxm) $(0.5*v_L+0.25*v_dxm)"
 
-# rock_update halfstep|leapfrog (fix cdsph/integrate rock) and contact_start overlap|unloaded
-# (pair sph/dp-contact start): the scheme of the paper and of the numbers in docs/qys.md, or the
-# one that keeps the energy where rock particles become DPs (docs/validation_rock.md, "Energy made
-# at DP creation"; measured on the QYS scene in docs/qys.md)
-variable        rock_update index halfstep
-variable        contact_start index overlap
 pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
                 sph/dp-contact start ${contact_start} sph/fluid-lj kernel cubic delta 0.1
 if "${dx_fine} > 0" then "include qys_windows_pairs.inc" else &
