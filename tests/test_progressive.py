@@ -75,7 +75,8 @@ def ucs_progressive(tmp_path_factory):
 
 def test_ucs_progressive_peak_does_not_depend_on_dx(ucs_progressive):
     """Issue 15's mesh-objectivity target for the strength: the first peaks at 4 and 2 mm within
-    5% of each other (measured 23.97 and 23.51 MPa, 1.9%; 1 mm gives 23.25 MPa, bench/progressive.py).
+    5% of each other (measured 23.96 and 23.52 MPa, 1.9%, with the deck's leapfrog update since
+    2026-12-15; 1 mm gives 23.25 MPa, bench/progressive.py).
     The paper's switch moves 12.4% between the same spacings (19.79 / 17.61 MPa,
     docs/validation_rock.md)."""
     a, b = ucs_progressive[0.004].peak, ucs_progressive[0.002].peak
@@ -86,7 +87,8 @@ def test_ucs_progressive_peak_does_not_depend_on_dx(ucs_progressive):
 
 def test_ucs_progressive_cracks_before_the_peak(ucs_progressive):
     """Progressive: damage begins (0.5% of the sample cracked) on the rising branch, below 0.9 of
-    the first peak (measured 0.82 at 4 mm, 0.88 at 2 mm). The bound 0.9 was set after the runs,
+    the first peak (measured 0.84 at 4 mm, 0.88 at 2 mm; 0.82 at 4 mm with the half step). The
+    bound 0.9 was set after the runs,
     as a regression guard of 'damage before the peak'; the issue's 0.85 is the strict xfail
     below, missed at 2 mm."""
     for dx in (0.004, 0.002):
@@ -96,10 +98,10 @@ def test_ucs_progressive_cracks_before_the_peak(ucs_progressive):
 
 def test_energy_balance_closes_in_compression(ucs_progressive):
     """Issue 15, item 5, in the UCS sample through its shear bands: the same balance within 2% of
-    the work at all times (measured with 'residual incremental', the deck's default: 0.53% at
-    4 mm, 0.31% at 2 mm; 0.23% at 1 mm in the slow test below). With 'residual projection' it was
-    0.81 / 1.30 / 4.97%, growing in the bands after the peak at 1 mm (the projection is not a
-    potential: docs). Without the artificial stress's work (c_ID[2]) 2 mm was off by 2.2%; with
+    the work at all times (measured with 'residual incremental' and the leapfrog update, the
+    deck's defaults: 0.38% at 4 mm, 0.24% at 2 mm; 0.12% at 1 mm in the slow test below; with the
+    half step 0.53 / 0.31 / 0.23%). With 'residual projection' it is 0.69 / 1.45 / 4.78%, growing
+    in the bands after the peak at 1 mm (the projection is not a potential: docs). Without the artificial stress's work (c_ID[2]) 2 mm was off by 2.2%; with
     the softening law's G/b per particle in place of the energy the damage releases the account
     claimed 4x the platens' work (a broken particle keeps friction-held stress)."""
     for dx in (0.004, 0.002):
@@ -107,7 +109,7 @@ def test_energy_balance_closes_in_compression(ucs_progressive):
 
 
 @pytest.mark.xfail(strict=True, reason="issue 15 targets missed at the default dx 2 mm: onset at "
-                   "0.88 of the peak (target <= 0.85), 12.9% cracked at the peak (<= 10%), 47.6% at "
+                   "0.88 of the peak (target <= 0.85), 13.3% cracked at the peak (<= 10%), 46.5% at "
                    "1.2x the peak strain (<= 30%); docs/validation_rock.md#progressive-failure")
 @pytest.mark.parametrize("target", ["onset", "at_peak", "at_1p2"])
 def test_ucs_progressive_issue_targets(ucs_progressive, target):
@@ -124,8 +126,9 @@ def test_ucs_progressive_issue_targets(ucs_progressive, target):
 def test_ucs_progressive_fine_spacings_agree(ucs_progressive, tmp_path):
     """dx 1 mm against the default 2 mm (about 2 minutes): the issue's mesh-objectivity targets
     between these two spacings, first peak within 5% (measured 1.1%), apparent modulus within 2%
-    (1.1%), fracture energy at 1.5x the peak strain within 15% (8.5%), and the energy balance
-    within 2% at 1 mm too (0.23%; 4.97% with 'residual projection'). Against 4 mm the modulus
+    (1.1%), fracture energy at 1.5x the peak strain within 15% (11.7% with the leapfrog; 8.5%
+    with the half step), and the energy balance within 2% at 1 mm too (0.12%; 4.78% with
+    'residual projection'). Against 4 mm the modulus
     misses (3.6%): docs/validation_rock.md#progressive-failure."""
     run_lmp(BENCH / "ucs_progressive.in", tmp_path, {"dx": 0.001, "out": tmp_path / "u"})
     fine = rock.progressive(io.read_dat(tmp_path / "u.dat"), n_sample(0.001))
@@ -389,18 +392,29 @@ def dip_sweep(tmp_path_factory):
 def test_softening_calibration_holds(dip_sweep):
     """The deck's softening calibration (cdsph calibrate --metric first-peak on the water-filled
     double-flaw sample): apparent modulus and first peak within 2% of the paper's 6.12 GPa and
-    17.6 MPa (issue 15 item 6), and the deck's t_end reaches 1.5x the peak strain."""
+    17.6 MPa (issue 15 item 6; measured 6.073 GPa, -0.8%, and 17.67 MPa, +0.4%, with the
+    leapfrog and unloaded contacts, calibrated with the half step), and the deck's t_end reaches
+    1.5x the peak strain."""
     p = dip_sweep[-1]
     assert abs(p.modulus / 6.12e9 - 1) < 0.02 and abs(p.peak / 17.6e6 - 1) < 0.02, p
     assert p.reaches_1p5
 
 
+def test_flawed_sample_at_peak_target(dip_sweep):
+    """Issue 15's double-flaw target: at the first peak at most 10% of the sample cracked
+    (the calibrated, water-filled sample; measured 6.6% since its DPs keep the energy account,
+    14.1% before with the half step and the paper's contact start). The dry variant misses it
+    (11.2%, docs/validation_rock.md)."""
+    assert dip_sweep[-1].cracked_at_peak <= 0.10, dip_sweep[-1].cracked_at_peak
+
+
 def test_softening_dip_sweep_is_u_shaped_with_the_papers_minimum(dip_sweep):
     """The dip sweep in mode softening with the parameters calibrated on the sample without
     bedding (none tuned to the sweep): U-shaped with its minimum at 60 deg, and 60 deg within 5
-    points of the paper's 41% of 17.6 MPa (measured 41.5%), 90 deg above 80% (measured 89.1%,
-    paper 97%: missed by 7.9 points against the 5 points fixed before the final run; the 80%
-    bound was set after it, as a guard of the U's right arm, and the miss is in the docs).
+    points of the paper's 41% of 17.6 MPa (measured 41.5%), 90 deg above 80% (measured 103.6%
+    with the leapfrog and unloaded contacts, 93.9% with the half step, 89.1% with the residual
+    projection before; paper 97%: 6.6 points above it now; the 80% bound was set after an
+    earlier run, as a guard of the U's right arm, and the miss is in the docs).
     Tolerance: the paper's values are
     single runs, and the first peak moves by up to 1.8% (unflawed bedding-free sample) for a
     1e-4 change of c (docs). The brittle switch gives 39-58% at 90 deg (test_fsi's strict
@@ -409,6 +423,6 @@ def test_softening_dip_sweep_is_u_shaped_with_the_papers_minimum(dip_sweep):
     assert min(frac, key=frac.get) == 60, frac
     assert frac[0] > frac[30] > frac[45] > frac[60] < frac[90], frac
     assert abs(frac[60] - 0.41) < 0.05, frac
-    # 90 deg: the paper's 97% is missed (89.1%; 95.9% after a 1e-6 change of the parameters,
-    # the crack cascade's sensitivity), but the U's right arm stands: above 80%
+    # 90 deg: the paper's 97% is missed (103.6%; 89.1% with the projection, 95.9% after a 1e-6
+    # change of the parameters, the crack cascade's sensitivity); the U's right arm stands
     assert frac[90] > 0.80, frac
