@@ -18,8 +18,6 @@ Measures; asserts nothing.
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -27,22 +25,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io  # noqa: E402
+sys.path.insert(0, str(ROOT / "bench"))
+from qys_options import run  # noqa: E402  (nice lmp -in <deck>.in -var out ...; the .dat)
 
-QYS = ROOT / "lammps-inputs" / "qys"
-LMP = os.environ.get("CDSPH_LMP", str(ROOT / "build" / "lmp"))
 TIMES = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1)
-
-
-def run(deck, out, vars_):
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    cmd = ["nice", LMP, "-in", f"{deck}.in", "-log", f"{out}.log", "-screen", "none",
-           "-var", "out", str(out), "-var", "t_dump", "0"]
-    for k, v in vars_.items():
-        cmd += ["-var", k, str(v)]
-    subprocess.run(cmd, cwd=QYS, check=True)
-    return io.read_dat(f"{out}.dat")
 
 
 def main():
