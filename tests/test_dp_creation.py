@@ -14,7 +14,8 @@ creation"):
 Tolerances: the conserved cases are measured at 0.05% (patch) and 0.3% (flawed sample) of the
 energy they hold or the work done (0.31% for the sample), their bounds 0.5% and 1% (the issue's
 2% balance with a margin); the cases that make energy are asserted beyond 5% and 20% of it (measured 10.5% and
-2,800%), so that each test also shows that the mechanism is there without its option.
+2,800%), so that each test also shows that the mechanism is there without its option. All four
+bounds were set after these measurements, at 10x (or, for the sample, 3x) the measured margin.
 """
 
 from __future__ import annotations
