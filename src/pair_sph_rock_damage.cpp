@@ -16,7 +16,8 @@
    fix cdsph/integrate integrates it, or with its 'rock leapfrog' this style does, a whole step
    in the force call between the velocity gradient and the momentum (Wilkins' staggered
    update): rho += dt drho, S += dt dS with L from the half-step velocity atom->v, so that the
-   momentum sees the stress of the positions it acts on. Tensors are 3x3 in 2D and 3D: a 2D run is plane strain
+   momentum sees the stress of the positions it acts on (the smoothed stress of pass 1 is then
+   that of the step's start). Tensors are 3x3 in 2D and 3D: a 2D run is plane strain
    (eps_dot_zz = 0, S_zz follows from the deviatoric projection). Pairs with a DP (phase 2) or
    any other phase drop out: the fracture sign psi of Eqs. 7-8 is 0 for them.
    Fracture (Mohr-Coulomb switch), boundary loading and water coupling are later issues.
@@ -371,11 +372,10 @@ void PairSPHRockDamage::stress_rates()
     }
     double L[9];
     for (int k = 0; k < 9; k++) L[k] = o[k];
-    if (correct) {
-      correct_gradient(o, o + 9, dim, CORR_MIN_DET, L, bcorr[i]);
-      drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
-    } else if (leapfrog)
-      drho[i] -= rho[i] * (L[0] + L[4] + L[8]);    // the momentum pass has no continuity then
+    if (correct) correct_gradient(o, o + 9, dim, CORR_MIN_DET, L, bcorr[i]);
+    // the density rate from L (with the leapfrog also without the correction: the momentum
+    // pass comes after the update and has no continuity sum then)
+    if (correct || leapfrog) drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
     jaumann_rate(L, S[i], G[type[i]], dS[i]);
     // residual incremental: the crack's part Delta of the stress turns with the particle (its
     // Jaumann rotation, no elastic part), as S does; not in a set-up force call

@@ -14,8 +14,9 @@ creation"):
 Tolerances: the conserved cases are measured at 0.05% (patch) and 0.3% (flawed sample) of the
 energy they hold or the work done (0.31% for the sample), their bounds 0.5% and 1% (the issue's
 2% balance with a margin); the cases that make energy are asserted beyond 5% and 20% of it (measured 10.5% and
-2,800%), so that each test also shows that the mechanism is there without its option. All four
-bounds were set after these measurements, at 10x (or, for the sample, 3x) the measured margin.
+2,800%), so that each test also shows that the mechanism is there without its option. All the
+bounds were set after these measurements: the conserved cases' at 10x (patch) and 3x (sample) the
+measured error, the others at a half (patch) and below a hundredth (sample) of the measured gain.
 """
 
 from __future__ import annotations
