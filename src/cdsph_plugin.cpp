@@ -19,6 +19,7 @@
 #include "fix_cdsph_integrate.h"
 #include "fix_cdsph_load.h"
 #include "fix_cdsph_relax.h"
+#include "fix_neigh_history_cdsph.h"
 #include "pair_sph_dp_contact.h"
 #include "pair_sph_fluid_lj.h"
 #include "pair_sph_rock_damage.h"
@@ -53,6 +54,11 @@ static Fix *fracture_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *eps_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixCDSPHEPS(lmp, argc, argv);
+}
+
+static Fix *neigh_history_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixNeighHistoryCDSPH(lmp, argc, argv);
 }
 
 static Fix *load_creator(LAMMPS *lmp, int argc, char **argv)
@@ -128,6 +134,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "cdsph/relax";
   plugin.info = "CDSPH particle relaxation (shifting) at the start of a run";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &relax_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "NEIGH_HISTORY/CDSPH";
+  plugin.info = "CDSPH internal: fix neigh/history on the contact list of sph/dp-contact";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &neigh_history_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

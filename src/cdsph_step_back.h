@@ -40,18 +40,21 @@ namespace CDSPH {
       }
       active = true;
     }
-    // the kept values, bit for bit
+    // the kept values, bit for bit; the buffers (57 bytes per particle) are given back: a step
+    // back is needed once per run
     void restore(double *rho, double **S)
     {
-      if (!active) return;
-      for (size_t i = 0; i < what.size(); i++) {
-        if (!what[i]) continue;
-        const double *k = &kept[7 * i];
-        rho[i] = k[0];
-        if (what[i] == 2)
-          for (int c = 0; c < 6; c++) S[i][c] = k[1 + c];
-      }
+      if (active)
+        for (size_t i = 0; i < what.size(); i++) {
+          if (!what[i]) continue;
+          const double *k = &kept[7 * i];
+          rho[i] = k[0];
+          if (what[i] == 2)
+            for (int c = 0; c < 6; c++) S[i][c] = k[1 + c];
+        }
       active = false;
+      std::vector<double>().swap(kept);
+      std::vector<signed char>().swap(what);
     }
     bool active = false;
 

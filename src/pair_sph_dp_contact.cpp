@@ -38,6 +38,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "my_page.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -53,10 +54,10 @@ using namespace CDSPH;
 /* ---------------------------------------------------------------------- */
 
 PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
-    Pair(lmp), walls(1), start_unloaded(0), kn(nullptr), ks(nullptr), mu(nullptr), d0(nullptr),
-    zeta(nullptr), phase_index(-1), size_history(3), fix_dummy(nullptr), fix_history(nullptr),
-    ncontact(0.0), virial_wanted(0), cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr),
-    dt_limit({0.0, 0.0, ""})
+    Pair(lmp), walls(1), trim(1), start_unloaded(0), kn(nullptr), ks(nullptr), mu(nullptr),
+    d0(nullptr), zeta(nullptr), phase_index(-1), size_history(3), fix_dummy(nullptr),
+    fix_history(nullptr), master(nullptr), contacts(nullptr), ncontact(0.0), virial_wanted(0),
+    cvir_max(0), cvir_summed(0), cvir_step(-1), cvir(nullptr), dt_limit({0.0, 0.0, ""})
 {
   comm_reverse = 6;    // contact_virial()
   // compute pair sph/dp-contact: the energy the Coulomb slip and the normal damping have
@@ -66,6 +67,11 @@ PairSPHDPContact::PairSPHDPContact(LAMMPS *lmp) :
   pvector[0] = pvector[1] = pvector[2] = 0.0;
   single_enable = 0;
   restartinfo = 1;
+  // under pair hybrid, no list trimmed at one cutoff (pair_modify neigh/trim no): LAMMPS' trim
+  // keeps every pair within the style's longest type-pair cutoff, which with particles of several
+  // spacings gave the fine ones ten times the pairs they have (docs/speed_accuracy.md, section 7);
+  // the lists LAMMPS builds per type pair hold what each type pair needs
+  trim_flag = 0;
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
   // the history of a pair is kept while the pair is in the neighbour list, not only while the
@@ -85,6 +91,7 @@ PairSPHDPContact::~PairSPHDPContact()
   if (copymode) return;
   delete[] pvector;
   memory->destroy(cvir);
+  delete contacts;
   if (!fix_history)
     modify->delete_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me));
   else
@@ -331,12 +338,13 @@ void PairSPHDPContact::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sph/dp-contact [walls yes|no] [start overlap|unloaded]
+   pair_style sph/dp-contact [walls yes|no] [start overlap|unloaded] [neighbors contact|all]
 ------------------------------------------------------------------------- */
 
 void PairSPHDPContact::settings(int narg, char **arg)
 {
   walls = 1;
+  trim = 1;
   int unloaded = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -355,9 +363,24 @@ void PairSPHDPContact::settings(int narg, char **arg)
                    "Pair style sph/dp-contact start: expected 'overlap' or 'unloaded', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "neighbors") == 0) {
+      // not 'list': pair hybrid would read it as pair style list
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style sph/dp-contact neighbors", error);
+      if (strcmp(arg[iarg + 1], "contact") == 0)
+        trim = 1;
+      else if (strcmp(arg[iarg + 1], "all") == 0)
+        trim = 0;
+      else
+        error->all(FLERR,
+                   "Pair style sph/dp-contact neighbors: expected 'contact' or 'all', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Pair style sph/dp-contact: unknown keyword '{}', expected walls or start",
-                 arg[iarg]);
+      error->all(
+          FLERR,
+          "Pair style sph/dp-contact: unknown keyword '{}', expected walls, start or neighbors",
+          arg[iarg]);
   }
   set_start(unloaded);
 }
@@ -460,7 +483,8 @@ void PairSPHDPContact::init_style()
   // the first init replaces the placeholder by the history fix (the shear force, and d_1 with
   // start unloaded)
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("NEIGH_HISTORY_DPC{} all NEIGH_HISTORY {}", instance_me, size_history);
+    auto cmd =
+        fmt::format("NEIGH_HISTORY_DPC{} all NEIGH_HISTORY/CDSPH {}", instance_me, size_history);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix("NEIGH_HISTORY_DPC_DUMMY" + std::to_string(instance_me), cmd, 1));
     fix_history->pair = this;
@@ -538,6 +562,72 @@ void PairSPHDPContact::setup()
     }
 }
 
+/* ----------------------------------------------------------------------
+   LAMMPS' list holds every pair within the hybrid master list's cutoff of the type pair (the
+   water's 3 dx + skin, the rock's 2h + skin), about 5 times the contact candidates; the history
+   fix keeps its values for every pair of the list the pair style walks. The style walks a list
+   of its own, trimmed from LAMMPS' list as LAMMPS' NPairTrim does (LAMMPS 4Feb2025 gives a
+   custom cutoff only to lists longer than the shortest pairwise one, Neighbor::morph_unique).
+------------------------------------------------------------------------- */
+
+void PairSPHDPContact::init_list(int /*id*/, NeighList *ptr)
+{
+  master = ptr;
+  if (!trim) {    // 'neighbors all': LAMMPS' list as it is (the history for every pair in it)
+    list = master;
+    return;
+  }
+  if (!contacts) {
+    contacts = new NeighList(lmp);
+    contacts->setup_pages(neighbor->pgsize, neighbor->oneatom);
+  }
+  list = contacts;
+}
+
+// a pair further apart than d0 + skin at a build cannot touch before the next one (the build
+// comes once an atom has moved half the skin) and holds no history (forget() clears it beyond
+// d0), so the contact forces and the history are those of the full list, summed in the same order
+void PairSPHDPContact::trim_list()
+{
+  if (!master || !contacts || list != contacts) return;
+  const int n = atom->ntypes;
+  const double skin = neighbor->skin;
+  std::vector<double> cut((n + 1) * (n + 1), -1.0);    // -1: no contact of the type pair
+  for (int i = 1; i <= n; i++)
+    for (int j = 1; j <= n; j++)
+      if (kn[i][j] > 0.0) cut[i * (n + 1) + j] = (d0[i][j] + skin) * (d0[i][j] + skin);
+
+  contacts->grow(atom->nlocal, atom->nlocal + atom->nghost);
+  double **x = atom->x;
+  const int *type = atom->type;
+  MyPage<int> *ipage = contacts->ipage;
+  ipage->reset();
+  const int inum = master->inum;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = master->ilist[ii];
+    const int *jlist = master->firstneigh[i];
+    const int jnum = master->numneigh[i];
+    const double *row = &cut[type[i] * (n + 1)];
+    int *neighptr = ipage->vget();
+    int m = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0];
+      const double dy = x[i][1] - x[j][1];
+      const double dz = x[i][2] - x[j][2];
+      if (dx * dx + dy * dy + dz * dz < row[type[j]]) neighptr[m++] = jlist[jj];
+    }
+    contacts->ilist[ii] = i;
+    contacts->firstneigh[i] = neighptr;
+    contacts->numneigh[i] = m;
+    ipage->vgot(m);
+    if (ipage->status())
+      error->one(FLERR, "Pair style sph/dp-contact: contact list overflow; raise neigh_modify one");
+  }
+  contacts->inum = inum;
+  contacts->gnum = 0;
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairSPHDPContact::init_one(int i, int j)
@@ -565,10 +655,11 @@ double PairSPHDPContact::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
-// one int: bit 0 walls, bit 1 start unloaded (files written before 'start' read as overlap)
+// one int: bit 0 walls, bit 1 start unloaded, bit 2 neighbors all (files written before
+// 'start' read as overlap, before 'neighbors' as contact)
 void PairSPHDPContact::write_restart_settings(FILE *fp)
 {
-  const int flags = walls | (start_unloaded << 1);
+  const int flags = walls | (start_unloaded << 1) | ((trim ? 0 : 1) << 2);
   fwrite(&flags, sizeof(int), 1, fp);
 }
 
@@ -578,6 +669,7 @@ void PairSPHDPContact::read_restart_settings(FILE *fp)
   if (comm->me == 0) utils::sfread(FLERR, &flags, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&flags, 1, MPI_INT, 0, world);
   walls = flags & 1;
+  trim = ((flags >> 2) & 1) ? 0 : 1;
   set_start((flags >> 1) & 1);
 }
 
@@ -610,5 +702,7 @@ void *PairSPHDPContact::extract(const char *str, int &dim)
 
 double PairSPHDPContact::memory_usage()
 {
-  return (double) cvir_max * 6 * sizeof(double);
+  double bytes = (double) cvir_max * 6 * sizeof(double);
+  if (contacts) bytes += contacts->memory_usage();
+  return bytes;
 }

@@ -36,6 +36,12 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   double memory_usage() override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
+  void init_list(int, class NeighList *) override;
+
+  // the contact list (the pairs of LAMMPS' list within d0 + skin of a type pair with k_n > 0,
+  // in the same order), rebuilt by the history fix after each neighbour build; compute() and
+  // the history walk it
+  void trim_list();
 
   // the per-atom virial of the contacts (6: xx yy zz xy xz yz, half of r_ij f_ij per contact
   // and particle, N m per m of depth in 2D) of the last force call, for compute cdsph/atom's DP
@@ -51,6 +57,7 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
 
  protected:
   int walls;    // 1: fixed boundary particles (phase BOUNDARY) are contact partners
+  int trim;     // 1: walk the contact list (neighbors contact), 0: LAMMPS' list (all)
   // 'start unloaded': a contact starts without normal force, U_n = d_1 - d with d_1 =
   // min(d0, d at the first touch) kept as the 4th history value; 0: U_n = d0 - d (Eq. 10)
   int start_unloaded;
@@ -62,12 +69,14 @@ class PairSPHDPContact : public Pair, public CDSPH::PhysicsStyle {
   int size_history;
   class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
-  double ncontact;      // contacts touching on this rank at the last compute
-  int virial_wanted;    // 1: accumulate cvir in compute()
-  int cvir_max;         // rows allocated in cvir
-  int cvir_summed;      // 1: the ghosts' parts are on their owners
-  bigint cvir_step;     // the step of the force call cvir holds (-1: none)
-  double **cvir;        // per-atom contact virial, local and ghost
+  class NeighList *master;    // the list LAMMPS builds for this style (hybrid: the master's pairs)
+  class NeighList *contacts;    // its contact candidates: 'list' points here
+  double ncontact;              // contacts touching on this rank at the last compute
+  int virial_wanted;            // 1: accumulate cvir in compute()
+  int cvir_max;                 // rows allocated in cvir
+  int cvir_summed;              // 1: the ghosts' parts are on their owners
+  bigint cvir_step;             // the step of the force call cvir holds (-1: none)
+  double **cvir;                // per-atom contact virial, local and ghost
 
   void allocate();
   static void tally_virial(double **cv, int i, int j, bool both, const double *d, const double *fc);

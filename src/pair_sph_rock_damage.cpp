@@ -58,6 +58,11 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
     error->all(FLERR,
                "Pair style sph/rock-damage requires atom_style sph (per-atom rho, drho, vest)");
   restartinfo = 1;
+  // under pair hybrid, no list trimmed at one cutoff (pair_modify neigh/trim no): LAMMPS' trim
+  // keeps every pair within the style's longest type-pair cutoff, which with particles of several
+  // spacings gave the fine ones ten times the pairs they have (docs/speed_accuracy.md, section 7);
+  // the lists LAMMPS builds per type pair hold what each type pair needs
+  trim_flag = 0;
   single_enable = 0;
   kernel = CUBIC;
   art_eps = 0.3;

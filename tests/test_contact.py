@@ -195,8 +195,8 @@ write_dump all custom {dump} id x y vx vy modify sort id format float %.17g
 
 def test_restart_mid_stick_continues(tmp_path):
     """Stick case (contacts below the cap: the stored shear forces hold the block) stopped at
-    0.05 s, written to a restart file and continued to 0.15 s. fix NEIGH_HISTORY's per-atom record
-    brings the shear forces back ("Resetting peratom fix info ... NEIGH_HISTORY"), and the
+    0.05 s, written to a restart file and continued to 0.15 s. fix NEIGH_HISTORY/CDSPH's per-atom
+    record brings the shear forces back ("Resetting peratom fix info ... NEIGH_HISTORY/CDSPH"), and the
     continuation equals the same script run twice in one process bit for bit. Against a single
     uninterrupted run the state differed by 1e-9 m (2e-7 dx) before fix cdsph/integrate took the
     set-up call's rho and S back by the last half step (d_drho_last); measured 5.7e-16 m on
@@ -209,7 +209,7 @@ def test_restart_mid_stick_continues(tmp_path):
     cont = CONTINUE.format(restart=tmp_path / "half.restart", state=STATE, upto=nfull,
                            dump=tmp_path / "cont.dump")
     p = run_lmp(None, tmp_path / "cont", stdin=cont)
-    assert re.search(r"fix style: NEIGH_HISTORY, fix ID: NEIGH_HISTORY_DPC\d", p.stdout)
+    assert re.search(r"fix style: NEIGH_HISTORY/CDSPH, fix ID: NEIGH_HISTORY_DPC\d", p.stdout)
     a, b = _dump(tmp_path / "full.dump"), _dump(tmp_path / "cont.dump")
     assert np.abs(a - b)[:, 1:3].max() < 1e-12
     # two runs in one process: bit for bit the restart's answer
@@ -234,7 +234,7 @@ BASE = error_box(2)
     ("pair_style sph/dp-contact walls maybe",
      "Expected boolean parameter instead of 'maybe' in input script or data file"),
     ("pair_style sph/dp-contact stiff 1",
-     "Pair style sph/dp-contact: unknown keyword 'stiff', expected walls or start"),
+     "Pair style sph/dp-contact: unknown keyword 'stiff', expected walls, start or neighbors"),
     ("pair_style sph/dp-contact\npair_coeff * * 1e6 1e6 0.2",
      "Illegal pair_coeff sph/dp-contact (I J kn ks mu d0) command: missing argument"),
     ("pair_style sph/dp-contact\npair_coeff * * -1e6 1e6 0.2 0.01",
@@ -277,3 +277,24 @@ run 0
     # m_eff = 0.5 kg: 0.2 sqrt(0.5/1e6) = 1.414e-4 s
     assert "contact time step limit 0.2 sqrt(m_eff/k_n) = 0.000141421 s" in p.stdout
     assert "exceeds the contact limit" in p.stdout
+
+
+def test_contact_list_gives_the_forces_of_the_whole_list(tmp_path):
+    """Issue 16 (lean step): the style walks its own contact list, the pairs of LAMMPS' list within
+    d0 + skin, and keeps the history for those only. A pair further apart cannot touch before the
+    next build and holds no history, so the answer must be that of LAMMPS' whole list (`neighbors
+    all`) bit for bit. qys_roof_45 at dx 2 m on 2 ranks (ghost pairs), 0.05 s of excavation: the
+    barrier cracks (measured: 60-odd cracked particles, DPs touching DPs and rock), so the contacts
+    are exercised; the dump (positions, velocities, stresses) and the monitor rows are compared."""
+    qys_dir = ROOT / "lammps-inputs" / "qys"
+    for mode in ("contact", "all"):
+        run_lmp(qys_dir / "qys_roof_45.in", tmp_path / mode,
+                {"dx": 2.0, "t_end": 0.05, "out": tmp_path / mode / "q", "contact_list": mode},
+                np=2, cwd=qys_dir)
+    a, b = (io.read_dat(tmp_path / m / "q.dat") for m in ("contact", "all"))
+    cracked = a["cracks_tensile"][-1] + a["cracks_shear"][-1]
+    assert cracked > 20, cracked          # DPs exist and collide
+    for k in a.names:
+        assert np.array_equal(a[k], b[k]), k
+    da, db = ((tmp_path / m / "q.dump").read_bytes() for m in ("contact", "all"))
+    assert da == db

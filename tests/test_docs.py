@@ -171,11 +171,17 @@ def test_style_page_has_the_lammps_layout(page):
 
 def test_every_style_has_a_page():
     """Each style of src/ (its PairStyle, FixStyle, ComputeStyle or CommandStyle line, what
-    LAMMPS's RegisterStyles reads) has its page, docs/<kind>_<name>.md (a command: <name>.md)."""
+    LAMMPS's RegisterStyles reads) has its page, docs/<kind>_<name>.md (a command: <name>.md).
+    An internal style (upper case, as LAMMPS' NEIGH_HISTORY: created by another style, never in
+    an input) is described on the page of the style that creates it."""
     found = []
+    pages = " ".join(p.read_text() for p in STYLE_PAGES)
     for h in sorted((ROOT / "src").glob("*.h")):
         for kind, name in re.findall(r"^(Pair|Fix|Compute|Command)Style\(([^,]+),",
                                      h.read_text(), re.M):
+            if name.strip().isupper():
+                assert f"`{name.strip()}`" in pages, name
+                continue
             stem = name.strip().replace("/", "_").replace("-", "_")
             kind = kind.lower()
             found.append(DOCS / (f"{stem}.md" if kind == "command" else f"{kind}_{stem}.md"))

@@ -5,6 +5,7 @@
 #        [-var faces split|full] [-var excavation sudden|insitu|gradual [-var t_release T]]
 #        [-var cave sealed|head [-var c0w C]] [-var far_field held|absorb]
 #        [-var rock_update leapfrog|halfstep] [-var contact_start overlap|unloaded] [-var sfac F]
+#        [-var contact_list contact|all]
 #        [-var fracture brittle|softening [-var G_I G] [-var G_II G]] [-var excavation none
 #        [-var break_x X -var break_y Y]] (diagnostics)
 # Excavation (issue 17; docs/qys.md#excavation-and-cave-water-options-issue-17):
@@ -28,6 +29,8 @@
 #   issue 17: the rock's stress and density advance a whole step in the force call, which keeps
 #   the energy where rock particles become DPs) or halfstep (the paper's and the stock fix sph's
 #   scheme, that of the tables made before); contact_start overlap (default) or unloaded.
+# contact_list contact (default) or all: pair sph/dp-contact walks its contact list (the pairs
+#   within d0 + skin) or LAMMPS' whole list, with the same forces (docs/pair_sph_dp_contact.md).
 # Strength factor sfac on Table 3's cohesion and tension (default 0.07: the measured window of
 #   dip-selective roof failure with the held faces, by the rule fixed before the runs; with
 #   absorbing faces 0.065-0.07); a Hoek-Brown rock mass of GSI about 53;
@@ -159,6 +162,9 @@ if "${fracture} != brittle && ${fracture} != softening" then &
 if "${fracture} == softening" then "variable contact_start index unloaded"
 variable        rock_update index leapfrog
 variable        contact_start index overlap
+variable        contact_list index contact
+if "${contact_list} != contact && ${contact_list} != all" then &
+  "print 'QYS deck: contact_list must be contact or all, got ${contact_list}'" "quit 1"
 if "${rock_update} != halfstep && ${rock_update} != leapfrog" then &
   "print 'QYS deck: rock_update must be halfstep or leapfrog, got ${rock_update}'" "quit 1"
 if "${far_field} != held && ${far_field} != absorb" then &
@@ -284,7 +290,8 @@ if "${nbands} == 3" then &
   "fix bedding_mid rock_mid cdsph/eps type 7 layers ${dip} ${spacing} ${thick} $(v_xt+0.25*v_dxm) $(0.5*v_L+0.25*v_dxm)"
 
 pair_style      hybrid/overlay sph/rock-damage kernel ${kernel} artstress 0.3 4 &
-                sph/dp-contact start ${contact_start} sph/fluid-lj kernel cubic delta 0.1
+                sph/dp-contact start ${contact_start} neighbors ${contact_list} &
+                sph/fluid-lj kernel cubic delta 0.1
 if "${dx_fine} > 0" then "include qys_windows_pairs.inc" else &
   "pair_coeff * * sph/rock-damage ${rho_r} ${E1} ${nu1} ${h} beta1 1 beta2 2 dp ${dx}" &
   "pair_coeff 2 2 sph/rock-damage ${rho_r} ${E2} ${nu2} ${h} beta1 1 beta2 2 dp ${dx}" &
