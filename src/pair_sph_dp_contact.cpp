@@ -335,6 +335,9 @@ void PairSPHDPContact::allocate()
   memory->create(mu, n + 1, n + 1, "pair:mu");
   memory->create(d0, n + 1, n + 1, "pair:d0");
   memory->create(zeta, n + 1, n + 1, "pair:zeta");
+  // type pairs without coefficients of this style (under hybrid) stay without contact
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) kn[i][j] = ks[i][j] = mu[i][j] = d0[i][j] = zeta[i][j] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -344,7 +347,7 @@ void PairSPHDPContact::allocate()
 void PairSPHDPContact::settings(int narg, char **arg)
 {
   walls = 1;
-  trim = 1;
+  int neighbors_contact = 1;
   int unloaded = 0;
   int iarg = 0;
   while (iarg < narg) {
@@ -368,9 +371,9 @@ void PairSPHDPContact::settings(int narg, char **arg)
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/dp-contact neighbors", error);
       if (strcmp(arg[iarg + 1], "contact") == 0)
-        trim = 1;
+        neighbors_contact = 1;
       else if (strcmp(arg[iarg + 1], "all") == 0)
-        trim = 0;
+        neighbors_contact = 0;
       else
         error->all(FLERR,
                    "Pair style sph/dp-contact neighbors: expected 'contact' or 'all', got '{}'",
@@ -383,6 +386,13 @@ void PairSPHDPContact::settings(int narg, char **arg)
           arg[iarg]);
   }
   set_start(unloaded);
+  // the history fix's values belong to the list it was kept on
+  if (fix_history && neighbors_contact != trim)
+    error->all(FLERR,
+               "Pair style sph/dp-contact neighbors: cannot change from '{}' to '{}' after a run "
+               "(the contact history belongs to its list): define the pair style anew with clear",
+               trim ? "contact" : "all", neighbors_contact ? "contact" : "all");
+  trim = neighbors_contact;
 }
 
 // the history holds the shear force (3) and, with 'start unloaded', d_1; its size is fixed once
@@ -479,6 +489,15 @@ void PairSPHDPContact::init_style()
     error->all(FLERR, "Pair style sph/dp-contact requires atom_style sph (per-atom vest)");
 
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  // the contact list holds the pairs within d0 + skin at a build: it misses none only if a build
+  // comes before any atom has moved half the skin
+  if (trim && (neighbor->every > 1 || neighbor->delay > 0 || !neighbor->dist_check) &&
+      comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sph/dp-contact neighbors contact: with neigh_modify every {} delay "
+                   "{} check {} atoms may move more than half the skin between builds and contacts "
+                   "be missed; use neigh_modify every 1 delay 0 check yes, or neighbors all",
+                   neighbor->every, neighbor->delay, neighbor->dist_check ? "yes" : "no");
 
   // the first init replaces the placeholder by the history fix (the shear force, and d_1 with
   // start unloaded)
@@ -576,6 +595,12 @@ void PairSPHDPContact::init_list(int /*id*/, NeighList *ptr)
   if (!trim) {    // 'neighbors all': LAMMPS' list as it is (the history for every pair in it)
     list = master;
     return;
+  }
+  // pages as LAMMPS' lists have them (neigh_modify one/page may change between runs)
+  if (contacts &&
+      (contacts->pgsize != neighbor->pgsize || contacts->oneatom != neighbor->oneatom)) {
+    delete contacts;
+    contacts = nullptr;
   }
   if (!contacts) {
     contacts = new NeighList(lmp);

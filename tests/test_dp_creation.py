@@ -192,3 +192,29 @@ def test_bad_start_change_after_a_run(tmp_path):
             "pair_style sph/dp-contact start unloaded\nrun 0")
     assert_lammps_error(tmp_path, deck, "Pair style sph/dp-contact start: cannot change from "
                         "'overlap' to 'unloaded' after a run")
+
+
+def test_bad_neighbors_change_after_a_run(tmp_path):
+    """The contact history belongs to the list it was kept on (issue 16's contact list): switching
+    'neighbors' on the same pair style between runs is refused as 'start' is."""
+    deck = (error_box(2) + "fix state all property/atom i_phase ghost yes\n"
+            "pair_style sph/dp-contact\npair_coeff * * 1e6 1e6 0.2 0.01\n"
+            "create_atoms 1 single 0.5 0.5 0\nmass * 1\nset type 1 i_phase 2\nrun 0\n"
+            "pair_style sph/dp-contact neighbors all\nrun 0")
+    assert_lammps_error(tmp_path, deck, "Pair style sph/dp-contact neighbors: cannot change from "
+                        "'contact' to 'all' after a run")
+
+
+def test_contact_list_warns_about_late_builds(tmp_path):
+    """The contact list holds the pairs within d0 + skin at a build, so it is complete only while
+    LAMMPS rebuilds before an atom has moved half the skin: with neigh_modify every 2 the style
+    warns, naming the settings and the two remedies; with LAMMPS' defaults it does not."""
+    base = (error_box(2) + "fix state all property/atom i_phase ghost yes\n"
+            "pair_style sph/dp-contact\npair_coeff * * 1e6 1e6 0.2 0.01\n"
+            "create_atoms 1 single 0.5 0.5 0\nmass * 1\nset type 1 i_phase 2\n")
+    quiet = run_lmp(None, tmp_path / "quiet", stdin=base + "run 0\n")
+    loud = run_lmp(None, tmp_path / "loud", stdin=base + "neigh_modify every 2\nrun 0\n")
+    msg = ("Pair style sph/dp-contact neighbors contact: with neigh_modify every 2 delay 0 check "
+           "yes atoms may move")
+    assert msg not in quiet.stdout
+    assert msg in loud.stdout.replace("\n", " ")
