@@ -49,9 +49,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
-from cdsph import io, qys  # noqa: E402
+from cdsph import io, launch, qys  # noqa: E402
 
-QYS = ROOT / "lammps-inputs" / "qys"
+QYS = launch.QYS    # lammps-inputs/qys, or $CDSPH_INPUTS/qys (a frozen copy for long grids)
 LMP = os.environ.get("CDSPH_LMP", str(ROOT / "build" / "lmp"))
 G = 9.81
 

@@ -10,9 +10,10 @@ An old binary: ``git worktree add OLD <rev>``, ``cmake -S OLD -B OLD/build -G Ni
 liblammps). The decks cover the rock pair in 2D with the corrected and the standard gradient,
 Monaghan and excess artificial stress, the hybrid rock + contact + water QYS step and the water
 alone; --all adds the intact UCS, the drop block, the hydrostatic column, the stock dam break,
-the impulse wave and a hydraulic-fracturing deck. When the decks changed with the code (as when
-cdsph/timestep replaced the decks' own time steps), --old-decks runs the old binary on the decks
-of the old checkout. Prints, per deck, 'identical' or the largest relative difference and its
+the impulse wave, a hydraulic-fracturing deck and the QYS and Kirsch decks with their fine
+windows (cdsph/bands); --only TEXT runs the cases whose label contains TEXT. When the decks
+changed with the code (as when cdsph/timestep replaced the decks' own time steps), --old-decks
+runs the old binary on the decks of the old checkout. Prints, per deck, 'identical' or the largest relative difference and its
 column, the time step of each (from the log) and the ratio of loop times new/old (one run each:
 a hint, not a benchmark; bench/refactor_speed.py measures speed). Exit status 1 when any table
 differs.
@@ -57,6 +58,10 @@ MORE = [
      {"dx": 0.015, "t_end": 0.02}),
     ("hydrofrac 60 (rock + contact + water, cracks)", "benchmarks", "hydrofrac_60.in",
      {"dx": 0.004, "t_end": 0.002}),
+    ("qys_bottom_60 windows 0.7/1.4/2 m (bands)", "qys", "qys_bottom_60.in",
+     {"dx": 2.0, "dx_fine": 0.7, "t_balance": 0.01, "t_end": 0.01}),
+    ("qys_kirsch window 0.5/1 m (bands)", "qys", "qys_kirsch.in",
+     {"dx": 1.0, "dx_fine": 0.5, "t_end": 0.01}),
 ]
 _DT = re.compile(r"^\s*timestep\s+(\S+)", re.M)
 
@@ -93,10 +98,13 @@ def main() -> int:
     ap.add_argument("--old-decks", default=str(launch.INPUTS),
                     help="lammps-inputs/ of the old checkout (default: this checkout's)")
     ap.add_argument("--all", action="store_true", help="also the decks of MORE")
+    ap.add_argument("--only", metavar="TEXT", help="only the cases whose label contains TEXT")
     a = ap.parse_args()
     bad = 0
     with tempfile.TemporaryDirectory() as tmp:
         for k, (label, sub, deck, vars_) in enumerate(CASES + (MORE if a.all else [])):
+            if a.only and a.only not in label:
+                continue
             old, t_old, dt_old = run(a.old, Path(a.old_decks) / sub, deck, vars_,
                                      Path(tmp) / f"old{k}")
             new, t_new, dt_new = run(a.new, launch.INPUTS / sub, deck, vars_, Path(tmp) / f"new{k}")

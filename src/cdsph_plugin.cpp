@@ -11,6 +11,7 @@
 
 #include "version.h"
 
+#include "cdsph_bands.h"
 #include "cdsph_timestep.h"
 #include "compute_cdsph_atom.h"
 #include "compute_sph_probe.h"
@@ -74,6 +75,11 @@ static Fix *relax_creator(LAMMPS *lmp, int argc, char **argv)
 static Command *timestep_creator(LAMMPS *lmp)
 {
   return new CDSPHTimestep(lmp);
+}
+
+static Command *bands_creator(LAMMPS *lmp)
+{
+  return new CDSPHBands(lmp);
 }
 
 static Compute *probe_creator(LAMMPS *lmp, int argc, char **argv)
@@ -157,5 +163,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info =
       "CDSPH time step: the smallest limit of the CDSPH pair styles, times a safety factor";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &timestep_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "cdsph/bands";
+  plugin.info = "CDSPH multi-resolution particles: fine windows around regions, graded shells";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &bands_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -23,7 +23,8 @@ PAGES = sorted([ROOT / "README.md", *DOCS.glob("*.md"),
 INPUTS = ROOT / "lammps-inputs"
 DECKS = sorted(INPUTS.glob("*/*.in"))
 STYLE_PAGES = sorted([*DOCS.glob("pair_sph_*.md"), *DOCS.glob("fix_cdsph_*.md"),
-                      *DOCS.glob("compute_*.md"), DOCS / "cdsph_timestep.md"])
+                      *DOCS.glob("compute_*.md"), DOCS / "cdsph_timestep.md",
+                      DOCS / "cdsph_bands.md"])
 LAYOUT = ["Syntax", "Examples", "Description", "Restrictions", "Related commands", "Default"]
 
 FENCE = re.compile(r"^\s*(```|~~~)")

@@ -290,9 +290,10 @@ def test_qys_band_edges_meet_every_lattice_half_a_spacing_away(tmp_path, dx, fin
 
 def test_qys_band_spacing_without_a_common_multiple_is_refused(tmp_path):
     """dx_fine 0.33 m with dx 1 m: no multiple of dx up to 10 dx is one of 0.33 and 0.66 m, so the
-    bands cannot meet; the deck says so before any particle is made."""
+    bands cannot meet; cdsph/bands says so before any particle is made."""
     qys = ROOT / "lammps-inputs" / "qys"
     p = run_lmp(qys / "qys_roof_0.in", tmp_path, cwd=qys, check=False,
                 vars={"dx": 1.0, "dx_fine": 0.33, "out": tmp_path / "q"})
-    assert p.returncode != 0 and "no multiple of dx 1.0 m up to 10 dx" in p.stdout, p.stdout[-600:]
-    assert "Created 0" not in p.stdout and "QYS resolutions" not in p.stdout
+    assert p.returncode != 0 and "cdsph/bands: no multiple of dx 1 up to 10 dx" in p.stdout, \
+        p.stdout[-600:]
+    assert not re.search(r"Created \d+ atoms", p.stdout) and "particles of type" not in p.stdout

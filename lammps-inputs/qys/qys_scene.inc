@@ -37,7 +37,8 @@
 #   docs/qys.md, "The strength factor"). The lab sample's factor is 0.107329.
 # Several resolutions (issue 16; docs/qys.md): -var dx_fine D (dx/4 <= D < dx) puts particles of
 # spacing D in two square windows, around the tunnel and around the cave, each margin (12 m, two
-# cave radii) beyond the opening's bounding box (edges on the lattice of dx), and dx outside; for
+# cave radii) beyond the opening's bounding box, and dx outside (placed by the command
+# cdsph/bands, its edges on multiples of the bands' common spacing: qys_windows.inc); for
 # D < dx/2 a shell of width `shell` (6 m) around the windows at 2 D keeps every spacing ratio at
 # most 2 (e.g. -var dx 0.8 -var dx_fine 0.2: 0.2 / 0.4 / 0.8 m). Types 1-3 (matrix, bedding,
 # water) are the windows', 4-5 (matrix, bedding) the outside's, 6-7 the shell's, each with its own
