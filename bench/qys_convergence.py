@@ -50,11 +50,13 @@ T_TOL, A_TOL, A_MIN, TAU_MIN = 0.15, 0.20, 1.0, 0.8
 
 
 
-def areas(dump: Path) -> tuple[float, float, float]:
-    """(collapsed, cracked) rock area in m^2 from the first and last frame of the dump, and the
+def areas(dump: Path) -> tuple[float, float, float, float]:
+    """(collapsed, cracked) rock area in m^2 from the first and last frame of the dump, the
     median displacement (m) of the rock that started more than 25 m from the domain's centre (a
     diagnostic of the far field's creep, added after the first rows had run: not a measure of
-    the protocol)."""
+    the protocol), and the cracked area beyond the fine windows (the shell's and the outside's
+    types 4-7 of qys_scene.inc: a diagnostic of cracks that reach the coarser bands, added
+    2026-12-22 while the 0.35 m rows were rerun: not a measure of the protocol)."""
     frames = io.read_dump(dump)
     f0, f1 = frames[0], frames[-1]
     rock = (f1["i_phase"] == 1) | (f1["i_phase"] == 2)
@@ -67,17 +69,19 @@ def areas(dump: Path) -> tuple[float, float, float]:
     disp = np.array([np.hypot(x - pos0[i][0], y - pos0[i][1]) if i in pos0 else 0.0
                      for i, x, y in zip(f1["id"].astype(int), f1["x"], f1["y"])])
     creep = float(np.median(disp[rock & far])) if np.any(rock & far) else 0.0
-    return (float(area[rock & moved].sum()), float(area[rock & (f1["i_crack"] != 0)].sum()),
-            creep)
+    cracked = rock & (f1["i_crack"] != 0)
+    return (float(area[rock & moved].sum()), float(area[cracked].sum()), creep,
+            float(area[cracked & (f1["type"] >= 4)].sum()))
 
 
 
 
 def measure(out: Path) -> dict:
     r = qys.analyse(f"{out}.dat")
-    collapsed, cracked, creep = areas(Path(f"{out}.dump"))
+    collapsed, cracked, creep, coarse = areas(Path(f"{out}.dump"))
     return {"result": r, "stage": r.stages.stage, "t_III": r.stages.t_III, "t_PP": r.stages.t_PP,
-            "collapsed": collapsed, "cracked": cracked, "creep": creep, "wall": wall_time(out)}
+            "collapsed": collapsed, "cracked": cracked, "creep": creep, "coarse": coarse,
+            "wall": wall_time(out)}
 
 
 def times_agree(a, b) -> bool:
@@ -124,16 +128,18 @@ def main():
     print(f"QYS convergence, {a.t_end} s (times in s, areas in m^2 per m of tunnel)"
           + (f", --var {extra}" if extra else ""))
     print("| scenario | dx / dx_fine (m) | seed | stage | breakthrough t_III | PP t_PP | "
-          "collapsed area | cracked area | far-field creep m | wall s (1 rank) |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "collapsed area | cracked area | of it beyond the windows | far-field creep m | "
+          "wall s (1 rank) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
         m = got.get(row)
         if m is None:
-            print(f"| {row[0]} | {row[3]:g} / {row[1]:g} | {row[2]} | not run ||||||")
+            print(f"| {row[0]} | {row[3]:g} / {row[1]:g} | {row[2]} | not run |||||||")
             continue
         print(f"| {row[0]} | {row[3]:g} / {row[1]:g} | {row[2]} | "
               f"{qys.STAGE_NAMES[m['stage'] - 1]} | {fmt_t(m['t_III'])} | {fmt_t(m['t_PP'])} | "
-              f"{m['collapsed']:.1f} | {m['cracked']:.1f} | {m['creep']:.3f} | {m['wall']:.0f} |")
+              f"{m['collapsed']:.1f} | {m['cracked']:.1f} | {m['coarse']:.1f} | "
+              f"{m['creep']:.3f} | {m['wall']:.0f} |")
     if len(fine2) < 2:
         return
     c, f = fine2

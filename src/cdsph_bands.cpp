@@ -12,9 +12,11 @@
    (n = 1 ... 10) that is a multiple of every band's spacing, so that the rows of two
    neighbouring bands meet their common edge half their own spacing away: no two particles of
    neighbouring bands closer than their mean spacing, and each band's particles tile its part
-   of the region exactly. The particles are made as create_atoms makes them (the same loop order,
-   the same ownership test and IDs, band by band from the outside in), so a deck that used
-   create_atoms on hand-built regions makes the same atoms.
+   of the region exactly where the region's faces lie on multiples of the spacings there. The
+   particles are made as create_atoms makes them (the same loop order, the same ownership test
+   and IDs, band by band from the outside in), so a deck that used create_atoms on hand-built
+   regions makes the same atoms. Static `around` regions only; windows are not wrapped across
+   periodic boundaries (both refused).
 ------------------------------------------------------------------------- */
 
 #include "cdsph_bands.h"
@@ -93,8 +95,8 @@ void CDSPHBands::command(int narg, char **arg)
   if (Lw == 0.0)
     error->all(FLERR,
                "cdsph/bands: no multiple of dx {} up to {} dx is also one of the bands' spacings "
-               "(fine {}{}), so the bands' lattices cannot meet at their edges; expected dx/D a "
-               "simple ratio (e.g. 0.5, 0.35, 0.25 or 0.2 with dx 1)",
+               "(fine {}{}), so the bands' lattices cannot meet at their edges; expected D/dx a "
+               "simple ratio (e.g. D 0.5, 0.35, 0.25 or 0.2 with dx 1)",
                dx, MAX_LW, fine, mid.empty() ? "" : fmt::format(", shells from {:g}", mid[0]));
 
   // the windows: each region's bounding box grown by margin, its edges rounded out to Lw
@@ -126,6 +128,18 @@ void CDSPHBands::command(int narg, char **arg)
       grown[k + 1].push_back(b);
     }
   }
+
+  // a window or shell across a periodic boundary is not wrapped to the other side: refused
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (const Box &b : grown.back())
+    for (int d = 0; d < dim; d++)
+      if (periodic[d] && (b.lo[d] < domain->boxlo[d] || b.hi[d] > domain->boxhi[d]))
+        error->all(FLERR,
+                   "cdsph/bands: a {} [{:g}, {:g}] along {} crosses the periodic boundary of the "
+                   "box [{:g}, {:g}]; expected the windows{} inside the box along a periodic "
+                   "direction (they are not wrapped)",
+                   mid.empty() ? "window" : "window with its shells", b.lo[d], b.hi[d], "xyz"[d],
+                   domain -> boxlo[d], domain -> boxhi[d], mid.empty() ? "" : " and shells");
 
   // the bands from the outside in, as a deck with create_atoms would make them
   static const std::vector<Box> none;
@@ -168,7 +182,7 @@ void CDSPHBands::parse(int narg, char **arg, double &dx, int &type, double &fine
     return r;
   };
   auto atype = [&](const char *s, const char *what) {
-    const int t = utils::inumeric(FLERR, s, false, lmp);
+    const int t = utils::expand_type_int(FLERR, s, Atom::ATOM, lmp);
     if (t < 1 || t > atom->ntypes)
       error->all(FLERR, "cdsph/bands {}: atom type {} is not in 1 ... {}", what, s, atom->ntypes);
     return t;
@@ -192,6 +206,11 @@ void CDSPHBands::parse(int narg, char **arg, double &dx, int &type, double &fine
     } else if (kw == "around") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "cdsph/bands around", error);
       Region *r = region(arg[iarg + 1], "around");
+      if (r->dynamic_check())
+        error->all(FLERR,
+                   "cdsph/bands around {}: the region moves or has variable parameters; expected "
+                   "a static region (its bounding box is taken once, where it was defined)",
+                   arg[iarg + 1]);
       const double lo[3] = {r->extent_xlo, r->extent_ylo, r->extent_zlo};
       const double hi[3] = {r->extent_xhi, r->extent_yhi, r->extent_zhi};
       bool finite = r->bboxflag;
@@ -199,8 +218,8 @@ void CDSPHBands::parse(int narg, char **arg, double &dx, int &type, double &fine
       if (!finite)
         error->all(FLERR,
                    "cdsph/bands around {}: the region has no finite bounding box in {} "
-                   "dimensions (expected a bounded region: block, sphere, cylinder or a union "
-                   "of them, side in)",
+                   "dimensions (expected a bounded region, side in: block, sphere, cylinder "
+                   "with finite ends in 3d, cone, prism, or a union or intersection of them)",
                    arg[iarg + 1], dim);
       around.push_back(r);
       iarg += 2;
@@ -212,7 +231,9 @@ void CDSPHBands::parse(int narg, char **arg, double &dx, int &type, double &fine
       iarg += 2;
     } else if (kw == "shell") {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "cdsph/bands shell", error);
-      const double w = spacing(arg[iarg + 1], "shell");
+      const double w = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(w > 0.0))
+        error->all(FLERR, "cdsph/bands shell: expected a width W > 0, got {}", arg[iarg + 1]);
       shells.emplace_back(w, atype(arg[iarg + 2], "shell"));
       iarg += 3;
     } else
@@ -286,7 +307,7 @@ bigint CDSPHBands::add_band(const Band &band)
         blo[d] = std::min(blo[d], b.lo[d]);
         bhi[d] = std::max(bhi[d], b.hi[d]);
       }
-  } else if (fill->bboxflag) {
+  } else if (fill->bboxflag && !fill->dynamic_check()) {
     const double rlo[3] = {fill->extent_xlo, fill->extent_ylo, fill->extent_zlo};
     const double rhi[3] = {fill->extent_xhi, fill->extent_yhi, fill->extent_zhi};
     for (int d = 0; d < dim; d++) blo[d] = rlo[d], bhi[d] = rhi[d];
@@ -296,19 +317,27 @@ bigint CDSPHBands::add_band(const Band &band)
   // (an empty range on this proc still takes part in the collective steps below)
   int ilo[3] = {0, 0, 0}, ihi[3] = {-1, -1, -1};
   bool empty = false;
+  int toolarge = 0, toolarge_all = 0;
   for (int d = 0; d < dim; d++) empty = empty || hi[d] < lo[d];
   for (int d = 0; d < dim && !empty; d++) {
     const double a = std::floor(lo[d] / band.spacing) - 2.0;
     const double b = std::ceil(hi[d] / band.spacing) + 2.0;
-    if (a < -MAXSMALLINT || b > MAXSMALLINT)
-      error->one(FLERR,
-                 "cdsph/bands: the {} band's lattice is too large for one proc "
-                 "(more than 2^31 sites along one axis)",
-                 band.name);
+    if (a <= -MAXSMALLINT || b >= MAXSMALLINT) {
+      toolarge = 1;
+      empty = true;
+      break;
+    }
     ilo[d] = static_cast<int>(a);
     ihi[d] = static_cast<int>(b);
   }
+  MPI_Allreduce(&toolarge, &toolarge_all, 1, MPI_INT, MPI_MAX, world);
+  if (toolarge_all)
+    error->all(FLERR,
+               "cdsph/bands: the {} band's lattice of spacing {:g} has 2^31 or more sites along "
+               "one axis of a proc's subdomain; expected a larger spacing or more procs",
+               band.name, band.spacing);
   if (dim == 2 && !empty) ilo[2] = ihi[2] = 0;
+  if (empty) ilo[0] = ilo[1] = ilo[2] = 0, ihi[0] = ihi[1] = ihi[2] = -1;
 
   if (atom->map_style != Atom::MAP_NONE) atom->map_clear();
   atom->nghost = 0;

@@ -190,7 +190,7 @@ if "${excavation} == gradual && ${t_release} <= 0" then &
 if "${faces} != split && ${faces} != full" then "print 'QYS deck: faces must be split or full, got ${faces}'" "quit 1"
 if "${dx_fine} > 0 && (${dx_fine} >= ${dx} || ${dx_fine} < $(0.25*v_dx))" then &
   "print 'QYS deck: dx_fine = ${dx_fine} must lie in [dx/4, dx) = [$(0.25*v_dx), ${dx})'" "quit 1"
-variable        nbands equal ternary(${dx_fine}>0,ternary(${dx_fine}<0.5*${dx},3,2),1)
+variable        nbands equal ternary(${dx_fine}>0,ternary(${dx_fine}<0.5*${dx}*(1-1e-6),3,2),1)   # as cdsph/bands counts its shells
 variable        dxm equal 2*${dx_fine}            # the shell's spacing (three bands)
 
 # geometry

@@ -7,7 +7,7 @@
 # half a spacing away and no two particles of neighbouring bands come closer than their mean
 # spacing (with edges on multiples of dx only, D = 0.35 or 0.4 m put pairs at 0.64-0.71 D and
 # broke the in-situ state: docs/qys.md, "Band edges"); it refuses Lw > 10 dx (choose D with
-# dx/D a simple ratio). Neither a window nor the shell is kept inside the rock: with Lw >= 7 m
+# D/dx a simple ratio). Neither a window nor the shell is kept inside the rock: with Lw >= 7 m
 # they can reach into the face rows (0.35 m, roof: the shell fills y 70-73 m for x 7-63 m),
 # which then have its spacing. Types 1 (matrix) in the windows, 6 in the shell and 4 outside;
 # fix cdsph/eps makes the bedding (2, 7, 5) and the cave water (3) afterwards. Expects dx,
