@@ -214,8 +214,8 @@ template <int KER> void PairSPHRockDamage::collect_pairs()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    if (npairs + jnum > maxpairs) {
-      maxpairs = npairs + jnum + maxpairs / 2 + 1024;
+    if (npairs + jnum > maxpairs) {    // grown by an eighth: the pair count changes little
+      maxpairs = npairs + jnum + maxpairs / 8 + 1024;
       memory->grow(pairs, maxpairs, "sph/rock-damage:pairs");
     }
     for (int jj = 0; jj < jnum; jj++) {
@@ -230,9 +230,6 @@ template <int KER> void PairSPHRockDamage::collect_pairs()
       RockPair &p = pairs[npairs++];
       p.i = i;
       p.j = j;
-      p.d[0] = d0;
-      p.d[1] = d1;
-      p.d[2] = d2;
       p.w = w;
       p.F = ffac[itype][jtype] * dwq;
     }
@@ -305,10 +302,11 @@ template <int ND> void PairSPHRockDamage::accumulate()
     }
   const int np1 = npairs;
   const RockPair *const pr1 = pairs;
+  double **const x = atom->x;
   for (int n = 0; n < np1; n++) {
     const RockPair &p = pr1[n];
     const int i = p.i, j = p.j;
-    const double *d = p.d;
+    const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     const double F = p.F;
     const double vi = vol[j], vj = vol[i];
     double dvF[3];
@@ -538,11 +536,12 @@ template <int ND, bool CORR> void PairSPHRockDamage::momentum()
   const bool cont = !CORR && !leapfrog;    // the continuity sum here (else in stress_rates)
   double vpow = 0.0;                       // power of the artificial viscosity (> 0: dissipated)
   double apow = 0.0;                       // power of the artificial stress on the particles
+  double **const x = atom->x;
   for (int n = 0; n < np; n++) {
     const RockPair &p = pr[n];
     const int i = p.i, j = p.j;
     const TypePair &t2 = tp[type[i] * nt1 + type[j]];
-    const double *d = p.d;
+    const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     const double F = p.F;
     const double *A = q[i], *B = q[j];
     const double mi = A[M];

@@ -141,9 +141,11 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   void leapfrog_step_back();
   int smooth_wanted;    // 1: accumulate the smoothed stress (fix cdsph/fracture smooth yes)
 
-  struct RockPair {    // 48 bytes: |d|^2 is recomputed where it is needed (pass 2, rarely)
+  // 24 bytes: the distance vector d = x_i - x_j is recomputed from the positions where it is
+  // needed (the same subtraction as in collect_pairs, so the same bits), |d|^2 from d
+  struct RockPair {
     int i, j;
-    double d[3], w, F;
+    double w, F;
   };
   RockPair *pairs;
   int npairs, maxpairs;
