@@ -5,6 +5,7 @@ scenarios whose answers the docs quote.
     .venv/bin/python bench/qys_convergence.py [--spacings 0.5 0.35 0.25] [--seeds 20151 20152]
         [--names qys_roof_0 qys_roof_45 qys_bottom_60] [--reference 0.2] [--dips]
         [--jobs 2] [--t-end 2] [--outdir runs/qys_convergence] [--table-only] [--var k=v ...]
+        [--moved-profile]
 
 Each run is one deck on one rank (`nice lmp`, --jobs at once) with -var dx 1 -var dx_fine <s>
 -var seed <seed> -var t_dump <t_end/2> and the decks' other defaults (--var adds more); a run
@@ -25,7 +26,10 @@ The measures, fixed before the runs (docs/speed_accuracy.md, "QYS convergence"):
   finer one's (both under 1 m^2, one coarse particle: agrees), the same stage for both seeds;
 - the dip ranking of the five roof cases (cdsph.qys.rank, seed 20151) at the two finest
   spacings: Kendall tau >= 0.8 (scipy.stats.kendalltau).
-Prints the table and the checks; asserts nothing (a benchmark, not a test).
+Prints the table and the checks; asserts nothing (a benchmark, not a test). --moved-profile also
+prints, per finished run, the rock area that moved more than 0.02, 0.05, 0.1, 0.2, 0.5, 1 and 2 m
+between the first and the last frame (a diagnostic of how sharply the collapsed area's 0.1 m
+threshold separates moved from resting rock, added 2026-12-22: not a measure of the protocol).
 """
 
 from __future__ import annotations
@@ -48,6 +52,24 @@ RHO_ROCK = 2500.0  # kg/m^3, the scene's rho_r
 T_TOL, A_TOL, A_MIN, TAU_MIN = 0.15, 0.20, 1.0, 0.8
 
 
+
+
+PROFILE = (0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0)    # m, --moved-profile's thresholds
+
+
+def moved_profile(dump: Path) -> list[float]:
+    """Rock area (m^2) that moved more than each of PROFILE between the first and last frame."""
+    frames = io.read_dump(dump)
+    f0, f1 = frames[0], frames[-1]
+    pos0 = dict(zip(f0["id"].astype(int), zip(f0["x"], f0["y"])))
+    ids = f1["id"].astype(int)
+    known = np.array([i in pos0 for i in ids])
+    x0 = np.array([pos0[i][0] if i in pos0 else np.nan for i in ids])
+    y0 = np.array([pos0[i][1] if i in pos0 else np.nan for i in ids])
+    rock = ((f1["i_phase"] == 1) | (f1["i_phase"] == 2)) & known
+    disp = np.hypot(f1["x"] - x0, f1["y"] - y0)
+    area = f1["mass"] / RHO_ROCK
+    return [float(area[rock & (disp > t)].sum()) for t in PROFILE]
 
 
 def areas(dump: Path) -> tuple[float, float, float, float]:
@@ -105,6 +127,8 @@ def main():
     ap.add_argument("--names", nargs="+", default=["qys_roof_0", "qys_roof_45", "qys_bottom_60"])
     ap.add_argument("--reference", type=float, help="one run of each name at this dx_fine (dx 0.8)")
     ap.add_argument("--dips", action="store_true", help="roof_30/60/90 at the two finest spacings")
+    ap.add_argument("--moved-profile", action="store_true",
+                    help="the area moved beyond 0.02 ... 2 m per run (a diagnostic)")
     add_grid_arguments(ap, "qys_convergence")
     a = ap.parse_args()
     base, extra = Path(a.outdir), dict(a.var)
@@ -140,6 +164,13 @@ def main():
               f"{qys.STAGE_NAMES[m['stage'] - 1]} | {fmt_t(m['t_III'])} | {fmt_t(m['t_PP'])} | "
               f"{m['collapsed']:.1f} | {m['cracked']:.1f} | {m['coarse']:.1f} | "
               f"{m['creep']:.3f} | {m['wall']:.0f} |")
+    if a.moved_profile:
+        print("\nrock area (m^2) moved more than " + ", ".join(f"{t:g}" for t in PROFILE) + " m:")
+        for row in rows:
+            if row in got:
+                prof = moved_profile(Path(f"{out_of(*row)}.dump"))
+                print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: "
+                      + " ".join(f"{v:.0f}" for v in prof))
     if len(fine2) < 2:
         return
     c, f = fine2
