@@ -5,7 +5,7 @@ scenarios whose answers the docs quote.
     .venv/bin/python bench/qys_convergence.py [--spacings 0.5 0.35 0.25] [--seeds 20151 20152]
         [--names qys_roof_0 qys_roof_45 qys_bottom_60] [--reference 0.2] [--dips]
         [--jobs 2] [--t-end 2] [--outdir runs/qys_convergence] [--table-only] [--var k=v ...]
-        [--moved-profile]
+        [--moved-profile] [--crack-profile]
 
 Each run is one deck on one rank (`nice lmp`, --jobs at once) with -var dx 1 -var dx_fine <s>
 -var seed <seed> -var t_dump <t_end/2> and the decks' other defaults (--var adds more); a run
@@ -30,11 +30,16 @@ Prints the table and the checks; asserts nothing (a benchmark, not a test). --mo
 prints, per finished run, the rock area that moved more than 0.02, 0.05, 0.1, 0.2, 0.5, 1 and 2 m
 between the first and the last frame (a diagnostic of how sharply the collapsed area's 0.1 m
 threshold separates moved from resting rock, added 2026-12-22: not a measure of the protocol).
+--crack-profile prints, per finished run, the fraction of the rock that has cracked at the end in
+the fine windows and in bands of distance beyond them (the largest of the four distances to a
+window's faces, the windows' boxes read from the run's log), a diagnostic of where the rock
+cracks (2026-12-22: not a measure of the protocol).
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -70,6 +75,46 @@ def moved_profile(dump: Path) -> list[float]:
     disp = np.hypot(f1["x"] - x0, f1["y"] - y0)
     area = f1["mass"] / RHO_ROCK
     return [float(area[rock & (disp > t)].sum()) for t in PROFILE]
+
+
+CRACK_BANDS = ((0, 2), (2, 4), (4, 6), (6, 9), (9, 13), (13, 20))    # m beyond the windows
+_WINDOW = re.compile(r"\[([-0-9.e+]+), ([-0-9.e+]+)\] x \[([-0-9.e+]+), ([-0-9.e+]+)\]")
+
+
+def window_boxes(log: Path) -> list[tuple[float, ...]]:
+    """The fine windows' boxes (xlo, xhi, ylo, yhi) from the run's log: cdsph/bands' line, or
+    the line of the deck's former hand-built windows ("QYS resolutions: ...")."""
+    text = log.read_text(errors="replace")
+    lines = [ln for ln in text.splitlines() if ln.startswith("cdsph/bands: band edges")
+             or ln.startswith("QYS resolutions: band edges")]
+    if not lines:
+        return []
+    line = lines[-1].split("windows", 1)[1].split(", 0.", 1)[0] if "QYS" in lines[-1] \
+        else lines[-1].split("windows", 1)[1]
+    return [tuple(float(v) for v in m.groups()) for m in _WINDOW.finditer(line)][:2]
+
+
+def crack_profile(out: Path) -> list[tuple[str, float, int]]:
+    """(band, cracked fraction of the rock, particles) in the windows and at CRACK_BANDS beyond
+    them, each particle placed by its position in the first frame."""
+    frames = io.read_dump(Path(f"{out}.dump"))
+    f0, f = frames[0], frames[-1]
+    pos0 = dict(zip(f0["id"].astype(int), zip(f0["x"], f0["y"])))    # distance from the start
+    x = np.array([pos0.get(i, (np.nan, np.nan))[0] for i in f["id"].astype(int)])
+    y = np.array([pos0.get(i, (np.nan, np.nan))[1] for i in f["id"].astype(int)])
+    boxes = window_boxes(Path(f"{out}.log"))
+    dist = np.full(len(x), np.inf)
+    for x0, x1, y0, y1 in boxes:
+        dist = np.minimum(dist, np.maximum.reduce([x0 - x, x - x1, y0 - y, y - y1,
+                                                   np.zeros_like(x)]))
+    dist[np.isnan(x)] = np.inf
+    rock = (f["i_phase"] == 1) | (f["i_phase"] == 2)
+    cracked = f["i_crack"] != 0
+    res = [("windows", rock & (f["type"] <= 3))]
+    res += [(f"{lo}-{hi} m", rock & (f["type"] >= 4) & (dist > lo) & (dist <= hi))
+            for lo, hi in CRACK_BANDS]
+    return [(name, float(cracked[sel].mean()) if sel.any() else float("nan"), int(sel.sum()))
+            for name, sel in res]
 
 
 def areas(dump: Path) -> tuple[float, float, float, float]:
@@ -129,6 +174,8 @@ def main():
     ap.add_argument("--dips", action="store_true", help="roof_30/60/90 at the two finest spacings")
     ap.add_argument("--moved-profile", action="store_true",
                     help="the area moved beyond 0.02 ... 2 m per run (a diagnostic)")
+    ap.add_argument("--crack-profile", action="store_true",
+                    help="cracked fraction in the windows and beyond them per run (a diagnostic)")
     add_grid_arguments(ap, "qys_convergence")
     a = ap.parse_args()
     base, extra = Path(a.outdir), dict(a.var)
@@ -171,6 +218,13 @@ def main():
                 prof = moved_profile(Path(f"{out_of(*row)}.dump"))
                 print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: "
                       + " ".join(f"{v:.0f}" for v in prof))
+    if a.crack_profile:
+        print("\ncracked fraction of the rock at the end: in the windows, then by distance beyond "
+              "them (particles):")
+        for row in rows:
+            if row in got:
+                print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: " + "; ".join(
+                    f"{b} {fr:.2f} ({n})" for b, fr, n in crack_profile(out_of(*row))))
     if len(fine2) < 2:
         return
     c, f = fine2
