@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import math
 import re
+import statistics
 import sys
 import tempfile
 from pathlib import Path
@@ -90,11 +91,11 @@ def speedup(a) -> int:
     for k, label in (("insitu", "windows, in-situ"), ("dig", "windows, excavation"),
                      ("stock", "stock water")):
         v = sorted(r[k] for r in rounds)
-        print(f"2-rank speed-up, {label}: median {v[len(v) // 2]:.3f} (range {v[0]:.3f}-"
+        print(f"2-rank speed-up, {label}: median {statistics.median(v):.3f} (range {v[0]:.3f}-"
               f"{v[-1]:.3f})")
     for k, label in (("insitu", "in-situ"), ("dig", "excavation")):
         v = sorted(r[k] / r["stock"] for r in rounds)
-        print(f"windows / stock speed-up, {label}: median {v[len(v) // 2]:.3f} (range "
+        print(f"windows / stock speed-up, {label}: median {statistics.median(v):.3f} (range "
               f"{v[0]:.3f}-{v[-1]:.3f}; >= 1: the windows scale at least as well)")
     return 0
 
@@ -133,7 +134,7 @@ def main() -> int:
         print(f"{name:9s} {r['atoms']:9d} {r['insitu']:11.2f} {r['dig']:14.2f} {r['bytes']:10.0f}")
     for key, label in (("insitu", "in-situ"), ("dig", "excavation")):
         r = sorted(t[key] / u[key] for u, t in pairs)
-        print(f"windows / uniform, {label} seconds per step: median {r[len(r) // 2]:.3f} "
+        print(f"windows / uniform, {label} seconds per step: median {statistics.median(r):.3f} "
               f"(range {r[0]:.3f}-{r[-1]:.3f} over {len(r)} interleaved pairs)")
     print(f"windows / uniform: particles {two['atoms'] / uni['atoms']:.3f}")
     return 0
