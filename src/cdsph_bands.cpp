@@ -131,15 +131,18 @@ void CDSPHBands::command(int narg, char **arg)
 
   // a window or shell across a periodic boundary is not wrapped to the other side: refused
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  static const char *const axis[3] = {"x", "y", "z"};
   for (const Box &b : grown.back())
-    for (int d = 0; d < dim; d++)
-      if (periodic[d] && (b.lo[d] < domain->boxlo[d] || b.hi[d] > domain->boxhi[d]))
+    for (int d = 0; d < dim; d++) {
+      const double blo = domain->boxlo[d], bhi = domain->boxhi[d];
+      if (periodic[d] && (b.lo[d] < blo || b.hi[d] > bhi))
         error->all(FLERR,
                    "cdsph/bands: a {} [{:g}, {:g}] along {} crosses the periodic boundary of the "
                    "box [{:g}, {:g}]; expected the windows{} inside the box along a periodic "
                    "direction (they are not wrapped)",
-                   mid.empty() ? "window" : "window with its shells", b.lo[d], b.hi[d], "xyz"[d],
-                   domain -> boxlo[d], domain -> boxhi[d], mid.empty() ? "" : " and shells");
+                   mid.empty() ? "window" : "window with its shells", b.lo[d], b.hi[d], axis[d],
+                   blo, bhi, mid.empty() ? "" : " and shells");
+    }
 
   // the bands from the outside in, as a deck with create_atoms would make them
   static const std::vector<Box> none;
