@@ -62,16 +62,20 @@ T_TOL, A_TOL, A_MIN, TAU_MIN = 0.15, 0.20, 1.0, 0.8
 PROFILE = (0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0)    # m, --moved-profile's thresholds
 
 
+def start_positions(f0, f1) -> tuple[np.ndarray, np.ndarray]:
+    """x, y in frame f0 of each particle of frame f1 (by id; NaN for one not in f0)."""
+    pos0 = dict(zip(f0["id"].astype(int), zip(f0["x"], f0["y"])))
+    ids = f1["id"].astype(int)
+    return (np.array([pos0.get(i, (np.nan, np.nan))[0] for i in ids]),
+            np.array([pos0.get(i, (np.nan, np.nan))[1] for i in ids]))
+
+
 def moved_profile(dump: Path) -> list[float]:
     """Rock area (m^2) that moved more than each of PROFILE between the first and last frame."""
     frames = io.read_dump(dump)
     f0, f1 = frames[0], frames[-1]
-    pos0 = dict(zip(f0["id"].astype(int), zip(f0["x"], f0["y"])))
-    ids = f1["id"].astype(int)
-    known = np.array([i in pos0 for i in ids])
-    x0 = np.array([pos0[i][0] if i in pos0 else np.nan for i in ids])
-    y0 = np.array([pos0[i][1] if i in pos0 else np.nan for i in ids])
-    rock = ((f1["i_phase"] == 1) | (f1["i_phase"] == 2)) & known
+    x0, y0 = start_positions(f0, f1)
+    rock = ((f1["i_phase"] == 1) | (f1["i_phase"] == 2)) & ~np.isnan(x0)
     disp = np.hypot(f1["x"] - x0, f1["y"] - y0)
     area = f1["mass"] / RHO_ROCK
     return [float(area[rock & (disp > t)].sum()) for t in PROFILE]
@@ -99,9 +103,7 @@ def crack_profile(out: Path) -> list[tuple[str, float, int]]:
     them, each particle placed by its position in the first frame."""
     frames = io.read_dump(Path(f"{out}.dump"))
     f0, f = frames[0], frames[-1]
-    pos0 = dict(zip(f0["id"].astype(int), zip(f0["x"], f0["y"])))    # distance from the start
-    x = np.array([pos0.get(i, (np.nan, np.nan))[0] for i in f["id"].astype(int)])
-    y = np.array([pos0.get(i, (np.nan, np.nan))[1] for i in f["id"].astype(int)])
+    x, y = start_positions(f0, f)    # the distance from where each particle started
     boxes = window_boxes(Path(f"{out}.log"))
     dist = np.full(len(x), np.inf)
     for x0, x1, y0, y1 in boxes:
