@@ -5,7 +5,7 @@ scenarios whose answers the docs quote.
     .venv/bin/python bench/qys_convergence.py [--spacings 0.5 0.35 0.25] [--seeds 20151 20152]
         [--names qys_roof_0 qys_roof_45 qys_bottom_60] [--reference 0.2] [--dips]
         [--jobs 2] [--t-end 2] [--outdir runs/qys_convergence] [--table-only] [--var k=v ...]
-        [--moved-profile] [--crack-profile]
+        [--moved-profile] [--crack-profile] [--record FILE]
 
 Each run is one deck on one rank (`nice lmp`, --jobs at once) with -var dx 1 -var dx_fine <s>
 -var seed <seed> -var t_dump <t_end/2> and the decks' other defaults (--var adds more); a run
@@ -34,12 +34,23 @@ threshold separates moved from resting rock, added 2026-12-22: not a measure of 
 the fine windows and in bands of distance beyond them (the largest of the four distances to a
 window's faces, the windows' boxes read from the run's log), a diagnostic of where the rock
 cracks (2026-12-22: not a measure of the protocol).
+
+--record FILE (added 2026-12-24) keeps the measures of finished runs in a JSON file: each run
+measured in this call is written to it (with the commit of the checkout, the date and the
+run's -var values), and a row whose run is not in --outdir is taken from the file, marked
+"recorded" in the table. The runs of a grid take hours and their directories are not kept in
+the repository; bench/qys_convergence_record.json holds the rows the docs quote, each one
+remade by running the bench without it.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import datetime
+import json
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -153,6 +164,35 @@ def measure(out: Path) -> dict:
             "wall": wall_time(out)}
 
 
+def record_key(row, t_end: float, extra: dict) -> str:
+    """The record's key of a run: scenario, spacings, seed, t_end and the added -var values."""
+    n, s, seed, dx = row
+    more = "".join(f" {k}={v}" for k, v in sorted(extra.items()))
+    return f"{n} dx{dx:g} fine{s:g} seed{seed} t_end{t_end:g}{more}"
+
+
+def _plain(v):
+    return v.item() if isinstance(v, np.generic) else v
+
+
+def to_record(m: dict, vars_: dict) -> dict:
+    """A JSON-ready copy of measure()'s dict, with the commit, the date and the run's -var."""
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                            capture_output=True, text=True).stdout.strip()
+    res = {k: _plain(v) for k, v in dataclasses.asdict(m["result"]).items()}
+    res["stages"] = {k: _plain(v) for k, v in res["stages"].items()}
+    return {**{k: _plain(v) for k, v in m.items() if k != "result"}, "result": res,
+            "commit": commit, "date": datetime.date.today().isoformat(),
+            "vars": {k: str(v) for k, v in vars_.items()}}
+
+
+def from_record(d: dict) -> dict:
+    """measure()'s dict from a record (its "result" a qys.Result again), marked recorded."""
+    res = dict(d["result"])
+    res["stages"] = qys.Stages(**res["stages"])
+    return {**d, "result": qys.Result(**res), "recorded": f"{d['date']}, {d['commit']}"}
+
+
 def times_agree(a, b) -> bool:
     if a is None or b is None:
         return a is None and b is None
@@ -178,6 +218,8 @@ def main():
                     help="the area moved beyond 0.02 ... 2 m per run (a diagnostic)")
     ap.add_argument("--crack-profile", action="store_true",
                     help="cracked fraction in the windows and beyond them per run (a diagnostic)")
+    ap.add_argument("--record", metavar="FILE",
+                    help="keep the measures in FILE (JSON); rows without a run are read from it")
     add_grid_arguments(ap, "qys_convergence")
     a = ap.parse_args()
     base, extra = Path(a.outdir), dict(a.var)
@@ -198,6 +240,16 @@ def main():
     if not a.table_only:
         run_grid(jobs, a.jobs)
     got = {row: measure(out_of(*row)) for row in rows if finished(out_of(*row))}
+    if a.record:
+        rec_path = Path(a.record)
+        rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
+        for row, (_, _, vars_) in zip(rows, jobs):
+            key = record_key(row, a.t_end, extra)
+            if row in got:
+                rec[key] = to_record(got[row], vars_)
+            elif key in rec:
+                got[row] = from_record(rec[key])
+        rec_path.write_text(json.dumps(dict(sorted(rec.items())), indent=1) + "\n")
     print(f"QYS convergence, {a.t_end} s (times in s, areas in m^2 per m of tunnel)"
           + (f", --var {extra}" if extra else ""))
     print("| scenario | dx / dx_fine (m) | seed | stage | breakthrough t_III | PP t_PP | "
@@ -212,11 +264,12 @@ def main():
         print(f"| {row[0]} | {row[3]:g} / {row[1]:g} | {row[2]} | "
               f"{qys.STAGE_NAMES[m['stage'] - 1]} | {fmt_t(m['t_III'])} | {fmt_t(m['t_PP'])} | "
               f"{m['collapsed']:.1f} | {m['cracked']:.1f} | {m['coarse']:.1f} | "
-              f"{m['creep']:.3f} | {m['wall']:.0f} |")
+              f"{m['creep']:.3f} | {m['wall']:.0f}"
+              + (f" (recorded {m['recorded']})" if "recorded" in m else "") + " |")
     if a.moved_profile:
         print("\nrock area (m^2) moved more than " + ", ".join(f"{t:g}" for t in PROFILE) + " m:")
         for row in rows:
-            if row in got:
+            if row in got and "recorded" not in got[row]:
                 prof = moved_profile(Path(f"{out_of(*row)}.dump"))
                 print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: "
                       + " ".join(f"{v:.0f}" for v in prof))
@@ -224,7 +277,7 @@ def main():
         print("\ncracked fraction of the rock at the end: in the windows, then by distance beyond "
               "them (particles):")
         for row in rows:
-            if row in got:
+            if row in got and "recorded" not in got[row]:
                 print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: " + "; ".join(
                     f"{b} {fr:.2f} ({n})" for b, fr, n in crack_profile(out_of(*row))))
     if len(fine2) < 2:
