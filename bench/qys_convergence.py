@@ -10,7 +10,7 @@ scenarios whose answers the docs quote.
 Each run is one deck on one rank (`nice lmp`, --jobs at once) with -var dx 1 -var dx_fine <s>
 -var seed <seed> -var t_dump <t_end/2> and the decks' other defaults (--var adds more); a run
 whose log ends with LAMMPS' "Total wall time" is not run again, so the grid can be filled over
-several calls. --reference 0.2 adds one run of each scenario at dx_fine 0.2 (dx 0.8, the paper's
+several calls; the finest windows run first (the longest runs first: the shortest wall time). --reference 0.2 adds one run of each scenario at dx_fine 0.2 (dx 0.8, the paper's
 spacing, seed 20151); --dips adds roof_30, roof_60 and roof_90 at the two finest spacings (seed
 20151), for the ranking.
 
@@ -237,8 +237,8 @@ def main():
     jobs = [(out_of(*row), row[0], {"dx": row[3], "dx_fine": row[1], "seed": row[2],
                                    "t_end": a.t_end, "t_dump": a.t_end / 2, **extra})
             for row in rows]
-    if not a.table_only:
-        run_grid(jobs, a.jobs)
+    if not a.table_only:    # the finest (longest) runs first: the grid's wall time is the shortest
+        run_grid(sorted(jobs, key=lambda j: j[2]["dx_fine"]), a.jobs)
     got = {row: measure(out_of(*row)) for row in rows if finished(out_of(*row))}
     if a.record:
         rec_path = Path(a.record)
