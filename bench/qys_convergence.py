@@ -38,7 +38,8 @@ cracks (2026-12-22: not a measure of the protocol).
 --record FILE (added 2026-12-24) keeps the measures of finished runs in a JSON file: each run
 measured in this call is written to it (with the commit of the checkout, the date and the
 run's -var values), and a row whose run is not in --outdir is taken from the file, marked
-"recorded" in the table. The runs of a grid take hours and their directories are not kept in
+"recorded" in the table; a recorded row is not run again unless --rerun-recorded is given
+(2026-12-25). The runs of a grid take hours and their directories are not kept in
 the repository; bench/qys_convergence_record.json holds the rows the docs quote, each one
 remade by running the bench without it.
 """
@@ -220,6 +221,8 @@ def main():
                     help="cracked fraction in the windows and beyond them per run (a diagnostic)")
     ap.add_argument("--record", metavar="FILE",
                     help="keep the measures in FILE (JSON); rows without a run are read from it")
+    ap.add_argument("--rerun-recorded", action="store_true",
+                    help="with --record: run the rows the record holds too (default: not rerun)")
     add_grid_arguments(ap, "qys_convergence")
     a = ap.parse_args()
     base, extra = Path(a.outdir), dict(a.var)
@@ -237,12 +240,14 @@ def main():
     jobs = [(out_of(*row), row[0], {"dx": row[3], "dx_fine": row[1], "seed": row[2],
                                    "t_end": a.t_end, "t_dump": a.t_end / 2, **extra})
             for row in rows]
+    rec_path = Path(a.record) if a.record else None
+    rec = json.loads(rec_path.read_text()) if rec_path and rec_path.is_file() else {}
     if not a.table_only:    # the finest (longest) runs first: the grid's wall time is the shortest
-        run_grid(sorted(jobs, key=lambda j: j[2]["dx_fine"]), a.jobs)
+        todo = [j for row, j in zip(rows, jobs)
+                if a.rerun_recorded or record_key(row, a.t_end, extra) not in rec]
+        run_grid(sorted(todo, key=lambda j: j[2]["dx_fine"]), a.jobs)
     got = {row: measure(out_of(*row)) for row in rows if finished(out_of(*row))}
-    if a.record:
-        rec_path = Path(a.record)
-        rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
+    if rec_path:
         for row, (_, _, vars_) in zip(rows, jobs):
             key = record_key(row, a.t_end, extra)
             if row in got:
