@@ -317,10 +317,14 @@ def main():
             if any(m is None for m in res):
                 print(f"- roof ranking at {s:g}: incomplete")
                 return
-            order = [r.name for r in qys.rank([m["result"] for m in res])]
+            ranked = qys.rank([m["result"] for m in res])
+            order = [r.name for r in ranked]
             ranks.append([order.index(Path(n).name) for n in ROOF])
-            print(f"- roof ranking at {s:g} (most dangerous first): "
-                  + ", ".join(o.replace("qys_", "") for o in order))
+            # each with what decided its place: the stage, then t_IV or the largest displacement
+            print(f"- roof ranking at {s:g} (most dangerous first): " + ", ".join(
+                f"{r.name.replace('qys_', '')} ({qys.STAGE_NAMES[r.stages.stage - 1]}, "
+                + (f"t_IV {r.stages.t_IV:.3f} s" if r.stages.t_IV is not None
+                   else f"disp {1e3 * r.disp_max:.1f} mm") + ")" for r in ranked))
         tau = kendalltau(*ranks).statistic
         print(f"- Kendall tau {tau:.2f} (target >= {TAU_MIN}): "
               f"{'met' if tau >= TAU_MIN else 'missed'}")
