@@ -271,6 +271,9 @@ def main():
               f"{m['collapsed']:.1f} | {m['cracked']:.1f} | {m['coarse']:.1f} | "
               f"{m['creep']:.3f} | {m['wall']:.0f}"
               + (f" (recorded {m['recorded']})" if "recorded" in m else "") + " |")
+    print("\ncracks at the end, tensile / shear (the paper: tensile outnumber shear): " + "; ".join(
+        f"{row[0].replace('qys_', '')} {row[1]:g} s{row[2]} {got[row]['result'].cracks_tensile}"
+        f" / {got[row]['result'].cracks_shear}" for row in rows if row in got))
     if a.moved_profile:
         print("\nrock area (m^2) moved more than " + ", ".join(f"{t:g}" for t in PROFILE) + " m:")
         for row in rows:
