@@ -10,8 +10,9 @@ scenarios whose answers the docs quote.
 Each run is one deck on one rank (`nice lmp`, --jobs at once) with -var dx 1 -var dx_fine <s>
 -var seed <seed> -var t_dump <t_end/2> and the decks' other defaults (--var adds more); a run
 whose log ends with LAMMPS' "Total wall time" is not run again, so the grid can be filled over
-several calls; the finest windows run first (the longest runs first: the shortest wall time). --reference 0.2 adds one run of each scenario at dx_fine 0.2 (dx 0.8, the paper's
-spacing, seed 20151); --dips adds roof_30, roof_60 and roof_90 at the two finest spacings (seed
+several calls; the finest windows run first (the longest runs first: the shortest wall time).
+--reference 0.2 adds one run of each scenario at dx_fine 0.2 (dx 0.8, the paper's spacing,
+seed 20151); --dips adds roof_30, roof_60 and roof_90 at the two finest spacings (seed
 20151), for the ranking.
 
 The measures, fixed before the runs (docs/speed_accuracy.md, "QYS convergence"):
@@ -36,8 +37,8 @@ window's faces, the windows' boxes read from the run's log), a diagnostic of whe
 cracks (2026-12-22: not a measure of the protocol).
 
 --record FILE (added 2026-12-24) keeps the measures of finished runs in a JSON file: each run
-measured in this call is written to it (with the commit of the checkout, the date and the
-run's -var values), and a row whose run is not in --outdir is taken from the file, marked
+measured in this call is written to it (with the commit of the checkout and the date when it
+is measured, which a later --table-only call renews, and the run's -var values), and a row whose run is not in --outdir is taken from the file, marked
 "recorded" in the table; a recorded row is not run again unless --rerun-recorded is given
 (2026-12-25). The runs of a grid take hours and their directories are not kept in
 the repository; bench/qys_convergence_record.json holds the rows the docs quote, each one
