@@ -248,7 +248,8 @@ def main():
                 if a.rerun_recorded or record_key(row, a.t_end, extra) not in rec]
         run_grid(sorted(todo, key=lambda j: j[2]["dx_fine"]), a.jobs)
     got = {row: measure(out_of(*row)) for row in rows if finished(out_of(*row))}
-    if rec_path:
+    if rec_path:    # read again: another call may have recorded runs while this one ran
+        rec = json.loads(rec_path.read_text()) if rec_path.is_file() else {}
         for row, (_, _, vars_) in zip(rows, jobs):
             key = record_key(row, a.t_end, extra)
             if row in got:
