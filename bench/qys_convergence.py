@@ -38,8 +38,8 @@ cracks (2026-12-22: not a measure of the protocol).
 
 --record FILE (added 2026-12-24) keeps the measures of finished runs in a JSON file: each run
 measured in this call is written to it (with the commit of the checkout and the date when it
-is measured, which a later --table-only call renews, and the run's -var values), and a row whose run is not in --outdir is taken from the file, marked
-"recorded" in the table; a recorded row is not run again unless --rerun-recorded is given
+is measured, which a later --table-only call renews, and the run's -var values), and a row
+whose run is not in --outdir is taken from the file, marked "recorded" in the table; a recorded row is not run again unless --rerun-recorded is given
 (2026-12-25). The runs of a grid take hours and their directories are not kept in
 the repository; bench/qys_convergence_record.json holds the rows the docs quote, each one
 remade by running the bench without it.
