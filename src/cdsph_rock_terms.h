@@ -229,7 +229,53 @@ namespace CDSPH {
     constexpr int S6[6] = {SXX, SYY, SZZ, SXY, SXZ, SYZ};
     constexpr int R6[6] = {RXX, RYY, RZZ, RXY, RXZ, RYZ};
     constexpr int B6[6] = {BXX, BYY, BZZ, BXY, BXZ, BYZ};
+    // a 2D record ends before VZ: its slots are the in-plane ones (xx yy xy of S, R and B, the
+    // in-plane velocity, density and mass)
+    constexpr int size(int dim)
+    {
+      return dim == 2 ? VZ : SIZE;
+    }
+    // the symmetric-tensor components (index into S6, R6, B6) a record of dim dimensions holds
+    constexpr int N_SYM2 = 3, N_SYM3 = 6;
+    constexpr int SYM2[N_SYM2] = {0, 1, 3};
+    constexpr int SYM3[N_SYM3] = {0, 1, 2, 3, 4, 5};
+    static_assert(SXX < VZ && SYY < VZ && SXY < VZ && RXX < VZ && RYY < VZ && RXY < VZ &&
+                      BXX < VZ && BYY < VZ && BXY < VZ && VX < VZ && VY < VZ && RHO < VZ && M < VZ,
+                  "the 2D slots of the rock record come before VZ");
   }    // namespace RockRecord
+
+  // The pass-1 sums of a rock particle (pair sph/rock-damage's acc, reverse-communicated), in ND
+  // dimensions: the raw velocity gradient L (row a, column b), the correction matrix A = sum_b
+  // V_b (x_b - x_a) (x) grad_a W (symmetric: xx yy zz xy xz yz in 3D, xx yy xy in 2D), the
+  // smoothed Cauchy stress (6: xx yy zz xy xz yz) and its Shepard weight
+  template <int ND> struct AccSlots {
+    static constexpr int L(int a, int b) { return ND * a + b; }
+    static constexpr int AXX = ND * ND, AYY = AXX + 1, AZZ = AXX + 2;
+    static constexpr int AXY = ND == 3 ? AXX + 3 : AXX + 2, AXZ = AXX + 4, AYZ = AXX + 5;
+    static constexpr int SIG = ND == 3 ? AXX + 6 : AXX + 3;
+    static constexpr int W = SIG + 6;
+    static constexpr int N = W + 1;
+  };
+  static_assert(AccSlots<3>::N == 22 && AccSlots<2>::N == 14, "pass-1 sums: 22 (3D), 14 (2D)");
+
+  // a row of pass-1 sums as the 3D layout (L 3 x 3 row-major, A xx yy zz xy xz yz): the
+  // components a 2D row does not hold are zero
+  template <int ND> inline void acc_full(const double *o, double *L9, double *A6)
+  {
+    using S = AccSlots<ND>;
+    for (int k = 0; k < 9; k++) L9[k] = 0.0;
+    for (int a = 0; a < ND; a++)
+      for (int b = 0; b < ND; b++) L9[3 * a + b] = o[S::L(a, b)];
+    A6[0] = o[S::AXX];
+    A6[1] = o[S::AYY];
+    A6[3] = o[S::AXY];
+    if (ND == 3) {
+      A6[2] = o[S::AZZ];
+      A6[4] = o[S::AXZ];
+      A6[5] = o[S::AYZ];
+    } else
+      A6[2] = A6[4] = A6[5] = 0.0;
+  }
 
   // (T . g)_a for a symmetric tensor T given by its 6 record slots and a vector g, in ND
   // dimensions; accumulates in a fixed order (x, y, then z)
@@ -265,8 +311,11 @@ namespace CDSPH {
     double ga[3] = {0.0, 0.0, 0.0}, gb[3] = {0.0, 0.0, 0.0};
     if (CORR)
       for (int a = 0; a < ND; a++) {
-        ga[a] = sym_row<ND>(A[B6[row[a][0]]], A[B6[row[a][1]]], A[B6[row[a][2]]], d);
-        gb[a] = sym_row<ND>(B[B6[row[a][0]]], B[B6[row[a][1]]], B[B6[row[a][2]]], d);
+        // (a 2D record has no z slots: sym_row<2> does not use its third argument)
+        ga[a] =
+            sym_row<ND>(A[B6[row[a][0]]], A[B6[row[a][1]]], ND == 3 ? A[B6[row[a][2]]] : 0.0, d);
+        gb[a] =
+            sym_row<ND>(B[B6[row[a][0]]], B[B6[row[a][1]]], ND == 3 ? B[B6[row[a][2]]] : 0.0, d);
       }
     for (int a = 0; a < 3; a++) {
       if (a >= ND) {

@@ -85,11 +85,11 @@ PairSPHRockDamage::PairSPHRockDamage(LAMMPS *lmp) : Pair(lmp)
   pairs = nullptr;
   npairs = maxpairs = 0;
   commflag = COMM_S;
-  bcorr = nullptr;
+  nacc = nrec = 0;
   smooth_wanted = 0;
   dt_limit = {0.0, 0.0, ""};
-  comm_forward = 13;    // S and v (9), or B, S and rho (13) with 'rock leapfrog'
-  comm_reverse = NACC;
+  comm_forward = 13;                       // S and v (9), or B, S and rho (13) with 'rock leapfrog'
+  comm_reverse = CDSPH::AccSlots<3>::N;    // the pass-1 sums (14 in 2D)
   leapfrog = 0;
   leapfrog_groupbit = 0;
   leapfrog_fix = nullptr;
@@ -104,7 +104,6 @@ PairSPHRockDamage::~PairSPHRockDamage()
   memory->destroy(pk);
   memory->destroy(ssm);
   memory->destroy(vol);
-  memory->destroy(bcorr);
   memory->sfree(pairs);
   if (allocated) {
     memory->destroy(setflag);
@@ -135,12 +134,15 @@ void PairSPHRockDamage::grow(int n)
   memory->destroy(pk);
   memory->destroy(ssm);
   memory->destroy(vol);
-  memory->destroy(bcorr);
-  memory->create(bcorr, nmax, 6, "sph/rock-damage:bcorr");
-  memory->create(acc, nmax, NACC, "sph/rock-damage:acc");
+  // sized to the dimension: the pass-1 sums and the pass-2 record of a 2D run hold the
+  // in-plane components only; the smoothed stress only for fix cdsph/fracture smooth yes
+  const int dim = domain->dimension;
+  nacc = dim == 2 ? AccSlots<2>::N : AccSlots<3>::N;
+  nrec = RockRecord::size(dim);
+  memory->create(acc, nmax, nacc, "sph/rock-damage:acc");
   memory->create(cauchy, nmax, 6, "sph/rock-damage:cauchy");
-  memory->create(pk, nmax, RockRecord::SIZE, "sph/rock-damage:pk");
-  memory->create(ssm, nmax, 7, "sph/rock-damage:ssm");
+  memory->create(pk, nmax, nrec, "sph/rock-damage:pk");
+  if (smooth_wanted) memory->create(ssm, nmax, 7, "sph/rock-damage:ssm");
   memory->create(vol, nmax, "sph/rock-damage:vol");
 }
 
@@ -149,7 +151,7 @@ void PairSPHRockDamage::grow(int n)
 void PairSPHRockDamage::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (atom->nmax > nmax) grow(atom->nmax);
+  if (atom->nmax > nmax || (smooth_wanted && !ssm)) grow(MAX(atom->nmax, nmax));
 
   // deviatoric stress of ghosts: it changes every step (and their half-step velocity, which
   // the leapfrog update's velocity gradient reads)
@@ -166,14 +168,14 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
     accumulate<2>();
   else
     accumulate<3>();
-  if (force->newton_pair) comm->reverse_comm(this, NACC);
+  if (force->newton_pair) comm->reverse_comm(this, nacc);
   stress_rates();
 
   // the correction matrices of the ghosts (and with the leapfrog update their new S and rho,
   // and the Cauchy stress and volume of the new state)
   if (correct || leapfrog) {
     commflag = COMM_B;
-    comm->forward_comm(this, (correct ? 6 : 0) + (leapfrog ? 7 : 0));
+    comm->forward_comm(this, (correct ? 6 : 0) + (leapfrog ? 7 : 0));    // at most
     commflag = COMM_S;
   }
   if (leapfrog) cauchy_and_volume();
@@ -266,21 +268,21 @@ void PairSPHRockDamage::cauchy_and_volume()
 }
 
 /* ----------------------------------------------------------------------
-   pass 1: velocity gradient L (0-8), correction matrix A = sum_b V_b (x_b - x_a) (x) grad_a W
-   (9-14: xx yy zz xy xz yz), smoothed Cauchy stress sum_b V_b sigma_b W_ab (15-20) and its
-   Shepard weight (21), self included in the last two. ND = 2: no z components (d_z = v_z = 0,
-   and with them L, A and the xz, yz stresses)
+   pass 1 (layout: CDSPH::AccSlots<ND>): velocity gradient L, correction matrix A = sum_b V_b
+   (x_b - x_a) (x) grad_a W, smoothed Cauchy stress sum_b V_b sigma_b W_ab and its Shepard
+   weight, self included in the last two. ND = 2: no z components of L and A (d_z = v_z = 0)
 ------------------------------------------------------------------------- */
 
-static inline void add_sigma(double *o, const double *c, double wv)
+template <int ND> static inline void add_sigma(double *o, const double *c, double wv)
 {
-  o[15] += wv * c[0];
-  o[16] += wv * c[1];
-  o[17] += wv * c[2];
-  o[18] += wv * c[3];
-  o[19] += wv * c[4];
-  o[20] += wv * c[5];
-  o[21] += wv;
+  double *sig = o + AccSlots<ND>::SIG;
+  sig[0] += wv * c[0];
+  sig[1] += wv * c[1];
+  sig[2] += wv * c[2];
+  sig[3] += wv * c[3];
+  sig[4] += wv * c[4];
+  sig[5] += wv * c[5];
+  o[AccSlots<ND>::W] += wv;
 }
 
 template <int ND> void PairSPHRockDamage::accumulate()
@@ -292,13 +294,14 @@ template <int ND> void PairSPHRockDamage::accumulate()
   const int *phase = atom->ivector[phase_index];
   const bool pair_j = force->newton_pair != 0;
   const bool smooth = smooth_wanted != 0;
+  using AS = AccSlots<ND>;
 
-  if (nall > 0) memset(&acc[0][0], 0, sizeof(double) * NACC * nall);    // one contiguous block
+  if (nall > 0) memset(&acc[0][0], 0, sizeof(double) * AS::N * nall);    // one contiguous block
   if (smooth)
     for (int i = 0; i < nlocal; i++) {
       if (phase[i] != ROCK) continue;
       const int t = type[i];
-      add_sigma(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
+      add_sigma<ND>(acc[i], cauchy[i], wfac[t][t] * w_self * vol[i]);
     }
   const int np1 = npairs;
   const RockPair *const pr1 = pairs;
@@ -316,34 +319,34 @@ template <int ND> void PairSPHRockDamage::accumulate()
     for (int a = 0; a < ND; a++)
       for (int b = 0; b < ND; b++) {
         const double t = dvF[a] * d[b];    // (v_b - v_a)^a (grad W)^b
-        oi[3 * a + b] += vi * t;
-        if (oj) oj[3 * a + b] += vj * t;
+        oi[AS::L(a, b)] += vi * t;
+        if (oj) oj[AS::L(a, b)] += vj * t;
       }
     // A = sum_b V_b (x_b - x_a) (x) grad_a W = -sum_b V_b F d (x) d (symmetric)
     const double a0 = -d[0] * d[0] * F, a1 = -d[1] * d[1] * F, a3 = -d[0] * d[1] * F;
-    oi[9] += vi * a0;
-    oi[10] += vi * a1;
-    oi[12] += vi * a3;
+    oi[AS::AXX] += vi * a0;
+    oi[AS::AYY] += vi * a1;
+    oi[AS::AXY] += vi * a3;
     if (oj) {
-      oj[9] += vj * a0;
-      oj[10] += vj * a1;
-      oj[12] += vj * a3;
+      oj[AS::AXX] += vj * a0;
+      oj[AS::AYY] += vj * a1;
+      oj[AS::AXY] += vj * a3;
     }
     if (ND == 3) {
       const double a2 = -d[2] * d[2] * F, a4 = -d[0] * d[2] * F, a5 = -d[1] * d[2] * F;
-      oi[11] += vi * a2;
-      oi[13] += vi * a4;
-      oi[14] += vi * a5;
+      oi[AS::AZZ] += vi * a2;
+      oi[AS::AXZ] += vi * a4;
+      oi[AS::AYZ] += vi * a5;
       if (oj) {
-        oj[11] += vj * a2;
-        oj[13] += vj * a4;
-        oj[14] += vj * a5;
+        oj[AS::AZZ] += vj * a2;
+        oj[AS::AXZ] += vj * a4;
+        oj[AS::AYZ] += vj * a5;
       }
     }
     if (smooth) {
       const double wk = wfac[type[i]][type[j]] * p.w;
-      add_sigma(oi, cauchy[j], wk * vi);
-      if (oj) add_sigma(oj, cauchy[i], wk * vj);
+      add_sigma<ND>(oi, cauchy[j], wk * vi);
+      if (oj) add_sigma<ND>(oj, cauchy[i], wk * vj);
     }
   }
 }
@@ -367,18 +370,33 @@ void PairSPHRockDamage::stress_rates()
   double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
   const bool rotate_dres = dres && dmg && update->setupflag == 0;
   const double dt = update->dt;
+  const int sig = dim == 2 ? AccSlots<2>::SIG : AccSlots<3>::SIG;
+  const int nsym = dim == 2 ? RockRecord::N_SYM2 : RockRecord::N_SYM3;
+  const int *sym = dim == 2 ? RockRecord::SYM2 : RockRecord::SYM3;
   for (int i = 0; i < nlocal; i++) {
-    double *o = acc[i];
-    for (int k = 0; k < 7; k++) ssm[i][k] = o[15 + k];
-    if (o[21] > 0.0)
-      for (int k = 0; k < 6; k++) ssm[i][k] /= o[21];
+    const double *o = acc[i];
+    if (ssm) {
+      for (int k = 0; k < 7; k++) ssm[i][k] = o[sig + k];
+      if (o[sig + 6] > 0.0)
+        for (int k = 0; k < 6; k++) ssm[i][k] /= o[sig + 6];
+    }
     if (phase[i] != ROCK) {
       for (int k = 0; k < 6; k++) dS[i][k] = 0.0;
       continue;
     }
-    double L[9];
-    for (int k = 0; k < 9; k++) L[k] = o[k];
-    if (correct) correct_gradient(o, o + 9, dim, CORR_MIN_DET, L, bcorr[i]);
+    double Lraw[9], A6[6], L[9];
+    if (dim == 2)
+      acc_full<2>(o, Lraw, A6);
+    else
+      acc_full<3>(o, Lraw, A6);
+    for (int k = 0; k < 9; k++) L[k] = Lraw[k];
+    // the correction B goes straight into the pass-2 record (pack_records leaves it there; the
+    // ghosts' comes with COMM_B)
+    if (correct) {
+      double b6[6];
+      correct_gradient(Lraw, A6, dim, CORR_MIN_DET, L, b6);
+      for (int n = 0; n < nsym; n++) pk[i][RockRecord::B6[sym[n]]] = b6[sym[n]];
+    }
     // the density rate from L (with the leapfrog also without the correction: the momentum
     // pass comes after the update and has no continuity sum then)
     if (correct || leapfrog) drho[i] -= rho[i] * (L[0] + L[4] + L[8]);
@@ -453,6 +471,8 @@ void PairSPHRockDamage::pack_records()
   const double *dmg = dmg_index >= 0 ? atom->dvector[dmg_index] : nullptr;
   double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
   const double art_eps_l = art_eps;
+  const int nsym = nrec > VZ ? N_SYM3 : N_SYM2;
+  const int *sym = nrec > VZ ? SYM3 : SYM2;
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
     const double ir2 = 1.0 / (rho[i] * rho[i]);
@@ -474,14 +494,17 @@ void PairSPHRockDamage::pack_records()
     else
       artificial_stress(c, -art_eps_l * ir2, r6);
     if (eflag_either && i < atom->nlocal) tally_strain_energy(i, D, res);
-    for (int k = 0; k < 6; k++) {
+    // the in-plane components (2D) or all six; B is stress_rates' (and COMM_B's) with the
+    // correction
+    for (int n = 0; n < nsym; n++) {
+      const int k = sym[n];
       q[S6[k]] = c[k] * ir2;
       q[R6[k]] = r6[k];
-      q[B6[k]] = correct ? bcorr[i][k] : 0.0;
+      if (!correct) q[B6[k]] = 0.0;
     }
     q[VX] = v[i][0];
     q[VY] = v[i][1];
-    q[VZ] = v[i][2];
+    if (nrec > VZ) q[VZ] = v[i][2];
     q[RHO] = rho[i];
     q[M] = rmass ? rmass[i] : mass[type[i]];
   }
@@ -559,7 +582,8 @@ template <int ND, bool CORR> void PairSPHRockDamage::momentum()
     // on i times v_i - v_j
     if (fn != 0.0) {
       double ra[6];
-      for (int k = 0; k < 6; k++) ra[k] = A[R6[k]] + B[R6[k]];
+      for (int k = 0; k < 6; k++)    // (a 2D record has no z slots)
+        ra[k] = (ND == 3 || k == 0 || k == 1 || k == 3) ? A[R6[k]] + B[R6[k]] : 0.0;
       const double vx = A[VX] - B[VX], vy = A[VY] - B[VY];
       double w = (ra[0] * d[0] + ra[3] * d[1]) * vx + (ra[3] * d[0] + ra[1] * d[1]) * vy;
       if (ND == 3) {
@@ -1026,6 +1050,8 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
 int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   double **S = atom->darray[s_index];
+  const int nsym = nrec > RockRecord::VZ ? RockRecord::N_SYM3 : RockRecord::N_SYM2;
+  const int *sym = nrec > RockRecord::VZ ? RockRecord::SYM3 : RockRecord::SYM2;
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int i = list[ii];
@@ -1038,7 +1064,7 @@ int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int
       buf[m++] = atom->rho[i];
     } else {
       if (correct)
-        for (int k = 0; k < 6; k++) buf[m++] = bcorr[i][k];
+        for (int n = 0; n < nsym; n++) buf[m++] = pk[i][RockRecord::B6[sym[n]]];
       if (leapfrog) {
         for (int k = 0; k < 6; k++) buf[m++] = S[i][k];
         buf[m++] = atom->rho[i];
@@ -1051,6 +1077,8 @@ int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int
 void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
 {
   double **S = atom->darray[s_index];
+  const int nsym = nrec > RockRecord::VZ ? RockRecord::N_SYM3 : RockRecord::N_SYM2;
+  const int *sym = nrec > RockRecord::VZ ? RockRecord::SYM3 : RockRecord::SYM2;
   int m = 0;
   for (int i = first; i < first + n; i++) {
     if (commflag == COMM_S) {
@@ -1062,7 +1090,7 @@ void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
       atom->rho[i] = buf[m++];
     } else {
       if (correct)
-        for (int k = 0; k < 6; k++) bcorr[i][k] = buf[m++];
+        for (int n = 0; n < nsym; n++) pk[i][RockRecord::B6[sym[n]]] = buf[m++];
       if (leapfrog) {
         for (int k = 0; k < 6; k++) S[i][k] = buf[m++];
         atom->rho[i] = buf[m++];
@@ -1075,7 +1103,7 @@ int PairSPHRockDamage::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < NACC; k++) buf[m++] = acc[i][k];
+    for (int k = 0; k < nacc; k++) buf[m++] = acc[i][k];
   return m;
 }
 
@@ -1083,11 +1111,11 @@ void PairSPHRockDamage::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < NACC; k++) acc[list[i]][k] += buf[m++];
+    for (int k = 0; k < nacc; k++) acc[list[i]][k] += buf[m++];
 }
 
 double PairSPHRockDamage::memory_usage()
 {
-  return (double) nmax * (NACC + 20.0 + RockRecord::SIZE) * sizeof(double) +
+  return (double) nmax * (nacc + nrec + 7.0 + (ssm ? 7.0 : 0.0)) * sizeof(double) +
       (double) maxpairs * sizeof(RockPair);
 }

@@ -114,20 +114,21 @@ class PairSPHRockDamage : public Pair, public CDSPH::PhysicsStyle {
   double visc_dissipated;    // energy dissipated by the artificial viscosity on this rank (J)
   double artstress_work;     // work of the artificial stress on the particles of this rank (J)
   int nmax;
-  static constexpr int NACC = 22;
+  int nacc, nrec;    // columns of acc and pk: 22 and 23 in 3D, 14 and 13 in 2D
   static constexpr double CORR_MIN_DET = 0.05;    // det(A) below which a particle is not corrected
-  double **acc;       // pass-1 sums (reverse-communicated): L raw (0-8), A (9-14), smoothed
-                      // Cauchy stress (15-20) and its Shepard weight (21)
+  double **acc;       // pass-1 sums (reverse-communicated), layout CDSPH::AccSlots<dim>: L raw,
+                      // A, smoothed Cauchy stress and its Shepard weight
   double **cauchy;    // Cauchy stress -P I + S (6: xx yy zz xy xz yz), local and ghost
-  // pass-2 record per local and ghost rock particle (layout: CDSPH::RockRecord)
+  // pass-2 record per local and ghost rock particle (layout: CDSPH::RockRecord, the first
+  // RockRecord::size(dim) slots), its correction B written by stress_rates and COMM_B
   double **pk;
   struct TypePair {
     double h, b1, b2, cbar, iwdp;
   };
   std::vector<TypePair> tpair;
-  double **ssm;      // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local
-  double *vol;       // m / rho
-  double **bcorr;    // kernel-gradient correction B = A^-1 (6, symmetric), local and ghost
+  double **ssm;    // kernel-smoothed Cauchy stress (6) and the Shepard weight (7th), local;
+                   // allocated only when fix cdsph/fracture asks for it (smooth yes)
+  double *vol;     // m / rho
   int commflag;
   // fix cdsph/integrate rock leapfrog: this style advances rho and S of the fix's group a whole
   // step in its force call (stress_rates), from the half-step velocity atom->v
