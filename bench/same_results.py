@@ -10,11 +10,12 @@ An old binary: ``git worktree add OLD <rev>``, ``cmake -S OLD -B OLD/build -G Ni
 liblammps). The decks cover the rock pair in 2D with the corrected and the standard gradient,
 Monaghan and excess artificial stress, the hybrid rock + contact + water QYS step and the water
 alone; --all adds the intact UCS, the drop block, the hydrostatic column, the stock dam break,
-the impulse wave, a hydraulic-fracturing deck and the QYS and Kirsch decks with their fine
-windows (cdsph/bands); --only TEXT runs the cases whose label contains TEXT. When the decks
+the impulse wave, a hydraulic-fracturing deck, the QYS and Kirsch decks with their fine
+windows (cdsph/bands) and a 3D rock block with cracks (bench/decks/rock_block_3d.in); --only
+TEXT runs the cases whose label contains TEXT; --np N runs every case on N ranks. When the decks
 changed with the code (as when cdsph/timestep replaced the decks' own time steps), --old-decks
-runs the old binary on the decks of the old checkout. Prints, per deck, 'identical' or the largest relative difference and its
-column, the time step of each (from the log) and the ratio of loop times new/old (one run each:
+runs the old binary on the decks of the old checkout (the bench's own 3D deck is the same for
+both). Prints, per deck, 'identical' or the largest relative difference and its column, the time step of each (from the log) and the ratio of loop times new/old (one run each:
 a hint, not a benchmark; bench/refactor_speed.py measures speed). Exit status 1 when any table
 differs.
 """
@@ -63,13 +64,20 @@ MORE = [
     ("qys_kirsch window 0.5/1 m (bands)", "qys", "qys_kirsch.in",
      {"dx": 1.0, "dx_fine": 0.5, "t_end": 0.01}),
 ]
+# decks of bench/decks (the same for both builds: --old-decks does not apply)
+BENCH_DECKS = ROOT / "bench" / "decks"
+MORE_BENCH = [
+    ("rock block 3D (corrected, art. stress, cracks)", None, "rock_block_3d.in",
+     {"dx": 0.02, "t_end": 1.2e-3}),
+]
 _DT = re.compile(r"^\s*timestep\s+(\S+)", re.M)
 
 
-def run(lmp: str, folder: Path, deck: str, vars_: dict, work: Path):
+def run(lmp: str, folder: Path, deck: str, vars_: dict, work: Path, np_: int = 1):
     """(monitor table, total loop time, the last time step the log sets) of one run."""
     work.mkdir(parents=True, exist_ok=True)
-    launch.run(deck, folder, {"out": work / "o", **vars_}, log=work / "log", lmp=lmp).check()
+    launch.run(deck, folder, {"out": work / "o", **vars_}, log=work / "log", lmp=lmp,
+               np_=np_).check()
     dts = _DT.findall((work / "log").read_text())
     return (io.read_dat(work / "o.dat"), sum(io.read_log(work / "log").loop_times),
             float(dts[-1]) if dts else float("nan"))
@@ -99,15 +107,18 @@ def main() -> int:
                     help="lammps-inputs/ of the old checkout (default: this checkout's)")
     ap.add_argument("--all", action="store_true", help="also the decks of MORE")
     ap.add_argument("--only", metavar="TEXT", help="only the cases whose label contains TEXT")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks of every run (default 1)")
     a = ap.parse_args()
     bad = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for k, (label, sub, deck, vars_) in enumerate(CASES + (MORE if a.all else [])):
+        for k, (label, sub, deck, vars_) in enumerate(
+                CASES + (MORE + MORE_BENCH if a.all else [])):
             if a.only and a.only not in label:
                 continue
-            old, t_old, dt_old = run(a.old, Path(a.old_decks) / sub, deck, vars_,
-                                     Path(tmp) / f"old{k}")
-            new, t_new, dt_new = run(a.new, launch.INPUTS / sub, deck, vars_, Path(tmp) / f"new{k}")
+            old_dir = BENCH_DECKS if sub is None else Path(a.old_decks) / sub
+            new_dir = BENCH_DECKS if sub is None else launch.INPUTS / sub
+            old, t_old, dt_old = run(a.old, old_dir, deck, vars_, Path(tmp) / f"old{k}", a.np)
+            new, t_new, dt_new = run(a.new, new_dir, deck, vars_, Path(tmp) / f"new{k}", a.np)
             d = difference(old, new)
             bad += not d.startswith("identical")
             print(f"{label:48s} {d:34s} dt {dt_old:.15g} -> {dt_new:.15g} "
