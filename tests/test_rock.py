@@ -117,6 +117,28 @@ def test_momentum_conserved_and_ranks_agree(tmp_path):
     assert np.abs(fr1["d2_S[1]"]).max() > 0    # stresses did develop
 
 
+def test_3d_block_with_cracks_same_on_1_2_3_ranks(tmp_path):
+    """The 3D rock pair with the corrected gradient, the artificial stress and the smoothed-stress
+    fracture switch (bench/decks/rock_block_3d.in: 1,200 particles stretched and sheared, about
+    140 of them crack in 600 steps) gives the same answer on 1, 2 and 3 ranks: the same number of cracked
+    particles in every row, and kinetic energy, pair energy and the spread sum |x|^2 within 1e-9
+    of each column's largest value (summation order only: seen 1e-14). The ranks' ghosts carry the
+    correction B and the smoothed stress (forward and reverse communication of all six 3D
+    components)."""
+    deck = ROOT / "bench" / "decks" / "rock_block_3d.in"
+    tabs = []
+    for np_ in (1, 2, 3):
+        d = tmp_path / f"np{np_}"
+        run_lmp(deck, d, {"out": d / "o"}, np=np_, cwd=deck.parent)
+        tabs.append(io.read_dat(d / "o.dat"))
+    one = tabs[0]
+    assert one["cracks"][0] == 0 and one["cracks"][-1] > 50    # the switch did work
+    for other in tabs[1:]:
+        assert np.array_equal(one["cracks"], other["cracks"])
+        for c in ("ke", "pe", "sum_r2"):
+            assert np.abs(one[c] - other[c]).max() < 1e-9 * np.abs(one[c]).max(), c
+
+
 BASE = error_box(1)
 
 
