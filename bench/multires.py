@@ -13,7 +13,10 @@ particles more than 3 m from the opening and from the faces of p_i minus the med
 its four nearest neighbours, relative to the mean pressure (a smooth field gives a small value;
 a checkerboard mode a large one), and the ring pressure: the mean pressure of the intact
 particles in the full rings r = 8 ... 33 m, which Kirsch's field gives as (1 + nu)(sv + sh)/3 =
-6.25 MPa (what the servo-loaded faces deliver to the interior). Measures; asserts nothing.
+6.25 MPa (what the servo-loaded faces deliver to the interior), and its components: the mean
+sigma_xx and sigma_yy of those particles over Kirsch's at the same positions (from the deck's
+<out>.stress.dump), with the change of the crown's and the sidewall's hoop stress that the
+two runs' difference in them alone would make (3 sh - sv, 3 sv - sh). Measures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -52,6 +55,34 @@ def odd_even(frame: dict, centre=35.0, a=5.0, size=70.0) -> float:
     return float(np.sqrt(np.mean(resid ** 2)) / np.mean(p[inner]))
 
 
+def kirsch_xy(x, y, centre=35.0, a=5.0, sv=10e6, sh=5e6):
+    """Kirsch's sigma_xx and sigma_yy (compression positive) at (x, y): far field sh horizontal,
+    sv vertical, a circular opening of radius a."""
+    r = np.hypot(x - centre, y - centre)
+    th = np.arctan2(y - centre, x - centre)
+    q2, q4 = (a / r) ** 2, (a / r) ** 4
+    m, d = 0.5 * (sh + sv), 0.5 * (sh - sv)
+    srr = m * (1 - q2) + d * (1 - 4 * q2 + 3 * q4) * np.cos(2 * th)
+    stt = m * (1 + q2) - d * (1 + 3 * q4) * np.cos(2 * th)
+    srt = -d * (1 + 2 * q2 - 3 * q4) * np.sin(2 * th)
+    c, s = np.cos(th), np.sin(th)
+    return (srr * c * c + stt * s * s - 2 * srt * s * c,
+            srr * s * s + stt * c * c + 2 * srt * s * c)
+
+
+def far_components(dump: Path, centre=35.0) -> tuple[float, float]:
+    """The far field's horizontal and vertical stress: the mean sigma_xx and sigma_yy
+    (compression positive) of the intact particles in the full rings r = 8 ... 33 m, each over
+    Kirsch's mean at the same positions, minus 1 (what the faces deliver of sh and of sv)."""
+    f = io.read_dump(dump)[-1].data
+    x, y = f["x"], f["y"]
+    r = np.hypot(x - centre, y - centre)
+    sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
+    kxx, kyy = kirsch_xy(x[sel], y[sel], centre)
+    return (float(-f["c_cs[1]"][sel].mean() / kxx.mean() - 1),
+            float(-f["c_cs[2]"][sel].mean() / kyy.mean() - 1))
+
+
 def far_field(frame: dict, centre=35.0) -> float:
     """Mean pressure of the intact particles in the full rings r = 8 ... 33 m around the opening:
     Kirsch's field gives (1 + nu)(sv + sh)/3 on every ring (the cos 2 theta terms average out)."""
@@ -75,7 +106,7 @@ def run(work: Path, name: str, vars_: dict, np_: int) -> dict:
     return {"atoms": n, "loop": sum(lg.loop_times), "bytes": mem[-1] * 2 ** 20 * np_ / n,
             "crown": last[1], "wall": last[2], "u_crown": last[3], "u_wall": last[4],
             "ref": ref, "odd_even": odd_even(frame := last_frame(work / f"{name}.dump")),
-            "far": far_field(frame)}
+            "far": far_field(frame), "far_xy": far_components(work / f"{name}.stress.dump")}
 
 
 def main() -> int:
@@ -111,6 +142,18 @@ def main() -> int:
     for key in ("crown", "wall"):
         print(f"two bands - uniform, {key} / ring pressure: "
               f"{(two[key] / two['far']) / (uni[key] / uni['far']) - 1:+.2%}")
+    # the far field's share: sigma_t = 3 sh - sv at the crown and 3 sv - sh at the wall, so the
+    # two runs' far-field components (eh, ev over Kirsch) move the wall values by about
+    # 3 sh deh - sv dev and 3 sv dev - sh deh
+    for r, name in ((uni, "uniform"), (two, "two bands")):
+        print(f"{name}: far-field sigma_xx {r['far_xy'][0]:+.2%}, sigma_yy {r['far_xy'][1]:+.2%} "
+              "of Kirsch's at the same particles (rings r = 8 ... 33 m)")
+    deh = two["far_xy"][0] - uni["far_xy"][0]
+    dev = two["far_xy"][1] - uni["far_xy"][1]
+    for key, (kh, kv) in (("crown", (3.0, -1.0)), ("wall", (-1.0, 3.0))):
+        pred = (kh * 5e6 * deh + kv * 10e6 * dev) / uni[key]
+        print(f"two bands - uniform, {key}, from the far field alone: {pred:+.2%} "
+              f"(measured {two[key] / uni[key] - 1:+.2%})")
     print(f"particles {two['atoms'] / uni['atoms']:.3f}, loop time {two['loop'] / uni['loop']:.3f} "
           f"of the uniform run")
     return 0
