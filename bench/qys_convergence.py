@@ -309,10 +309,15 @@ def main():
                   f"{'agrees' if ok[1] else 'disagrees'} ({fmt_t(mc['t_PP'])} / "
                   f"{fmt_t(mf['t_PP'])}), collapsed area {'agrees' if ok[2] else 'disagrees'} "
                   f"({mc['collapsed']:.1f} / {mf['collapsed']:.1f})")
-        if len(stages) == len(a.seeds):
+        if len(stages) == len(a.seeds) and len(stages) > 1:
+            # the protocol's stage check: the seeds agree at each of the two spacings
             same = all(len({st[k] for st in stages.values()}) == 1 for k in (0, 1))
-            print(f"- {n}: the same stage for every seed at both spacings: "
+            print(f"- {n}: the same stage for every seed at each spacing: "
                   f"{'yes' if same else 'no'} ({stages})")
+        if stages:
+            kept = all(c == f for c, f in stages.values())
+            print(f"- {n}: the same stage at both spacings: {'yes' if kept else 'no'} "
+                  f"(seed: (stage at {c}, at {f}) {stages})")
     if a.dips:
         from scipy.stats import kendalltau
 

@@ -121,3 +121,26 @@ def test_analysis_reads_old_and_new_tables(runs, tmp_path):
         assert (d / "qys_roof_0.png").exists()
         rec = json.loads((d / "results.json").read_text())[0]
         assert ("s_rock_no_ip" in rec) and ((rec["s_rock_no_ip"] is None) == (dat == old))
+
+
+def test_softening_monitor_reads_the_stress_the_rock_carries(tmp_path):
+    """Mode softening: a damaged IP keeps its elastic trial stress in d2_S while the momentum
+    equation takes the stress degraded by its damage D. The IP monitor (sigma_v, sigma_h: the
+    stage detection's) must read the degraded one. qys_roof_90 at dx 1 m with a short in-situ
+    phase: both probe IPs reach D = 1 by 0.02 s while still IPs; the monitor then follows the
+    rock probe (the compute's stress) to round-off, and has shed most of its peak (measured 0.34
+    of 8.1 MPa; the trial stress read before the fix rose to 37 MPa instead)."""
+    o = tmp_path / "soft"
+    run_lmp(QYS / "qys_roof_90.in", tmp_path / "w", {**SHORT, "t_end": 0.02, "t_dump": 0.01,
+                                                       "fracture": "softening", "out": o},
+            cwd=QYS)
+    tab = io.read_dat(f"{o}.dat")
+    last = io.read_dump(f"{o}.dump")[-1].data
+    r = np.hypot(last["x"] - 35.0, last["y"] - 40.5)
+    ips = (r <= 1.0) & (last["i_phase"] == 1)
+    assert ips.sum() == 2 and np.all(last["damage"][ips] >= 0.99)    # broken, still IPs
+    assert np.all(tab["n_dp"] == 0) and np.all(tab["n_ip"] > 0)
+    for k in ("sigma_v", "sigma_h"):
+        np.testing.assert_allclose(tab[k], tab[f"{k}_rock"], rtol=1e-12,
+                                   atol=1e-12 * np.max(np.abs(tab[k])), err_msg=k)
+    assert tab["sigma_h"][-1] < 0.1 * tab["sigma_h"].max()

@@ -437,6 +437,14 @@ variable        sigma_v_rock equal c_prr[2]/ternary(c_prr[1]>0,c_prr[1],1)
 variable        sigma_h_rock equal c_prr[3]/ternary(c_prr[1]>0,c_prr[1],1)
 variable        n_ip equal c_pr[1]
 variable        n_dp equal c_prr[4]
+# mode softening: a damaged IP keeps its elastic trial stress S in d2_S while the momentum
+# equation takes the degraded one, so the monitor above would read the trial stress (it rose
+# to 480 MPa in roof_90 at 0.25 m while the rock carried 0.5 MPa, and no stage III could
+# follow: docs/speed_accuracy.md, "The softening check"); there the IPs' monitor is the stress
+# the rock carries (compute cdsph/atom, degraded by D). Mode brittle has no damage: unchanged.
+if "${fracture} == softening" then &
+  "variable syy atom -v_isip*c_cds[1]" &
+  "variable sxx atom -v_isip*c_cds[2]"
 variable        every equal ternary(round(${dt_out}/${dt})>1,round(${dt_out}/${dt}),1)
 print           "# ${out}: side ${side}, dip ${dip} deg, dx = ${dx} m, h = ${h} m (water ${hw} m), dt = ${dt} s, cave ${xcv} ${ycv} R ${R_cave}, probe ${xp} ${yp} r ${r_probe}" file ${out}.dat screen no
 print           "# in-situ: top $(v_insitu_top:%.6g) right $(v_insitu_rgt:%.6g) bottom $(v_insitu_bot:%.6g) left $(v_insitu_lft:%.6g) Pa; strength factor ${sfac}; stresses compression positive (Pa), disp (m), cave_p (Pa), cave_v (m/s)" append ${out}.dat screen no
