@@ -175,7 +175,8 @@ void PairSPHRockDamage::compute(int eflag, int vflag)
   // and the Cauchy stress and volume of the new state)
   if (correct || leapfrog) {
     commflag = COMM_B;
-    comm->forward_comm(this, (correct ? 6 : 0) + (leapfrog ? 7 : 0));    // at most
+    // at most: B has 3 values per particle in 2D
+    comm->forward_comm(this, (correct ? 6 : 0) + (leapfrog ? 7 : 0));
     commflag = COMM_S;
   }
   if (leapfrog) cauchy_and_volume();
