@@ -239,6 +239,12 @@ namespace CDSPH {
     constexpr int N_SYM2 = 3, N_SYM3 = 6;
     constexpr int SYM2[N_SYM2] = {0, 1, 3};
     constexpr int SYM3[N_SYM3] = {0, 1, 2, 3, 4, 5};
+    // the components a record of dim dimensions holds: their number, and SYM2 or SYM3 in sym
+    inline int sym_components(int dim, const int *&sym)
+    {
+      sym = dim == 2 ? SYM2 : SYM3;
+      return dim == 2 ? N_SYM2 : N_SYM3;
+    }
     static_assert(SXX < VZ && SYY < VZ && SXY < VZ && RXX < VZ && RYY < VZ && RXY < VZ &&
                       BXX < VZ && BYY < VZ && BXY < VZ && VX < VZ && VY < VZ && RHO < VZ && M < VZ,
                   "the 2D slots of the rock record come before VZ");

@@ -372,8 +372,8 @@ void PairSPHRockDamage::stress_rates()
   const bool rotate_dres = dres && dmg && update->setupflag == 0;
   const double dt = update->dt;
   const int sig = dim == 2 ? AccSlots<2>::SIG : AccSlots<3>::SIG;
-  const int nsym = dim == 2 ? RockRecord::N_SYM2 : RockRecord::N_SYM3;
-  const int *sym = dim == 2 ? RockRecord::SYM2 : RockRecord::SYM3;
+  const int *sym;
+  const int nsym = RockRecord::sym_components(dim, sym);
   for (int i = 0; i < nlocal; i++) {
     const double *o = acc[i];
     if (ssm) {
@@ -472,8 +472,8 @@ void PairSPHRockDamage::pack_records()
   const double *dmg = dmg_index >= 0 ? atom->dvector[dmg_index] : nullptr;
   double **dres = dres_index >= 0 ? atom->darray[dres_index] : nullptr;
   const double art_eps_l = art_eps;
-  const int nsym = nrec > VZ ? N_SYM3 : N_SYM2;
-  const int *sym = nrec > VZ ? SYM3 : SYM2;
+  const int *sym;
+  const int nsym = sym_components(domain->dimension, sym);
   for (int i = 0; i < nall; i++) {
     if (phase[i] != ROCK) continue;
     const double ir2 = 1.0 / (rho[i] * rho[i]);
@@ -1051,8 +1051,8 @@ void *PairSPHRockDamage::extract(const char *str, int &dim)
 int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
   double **S = atom->darray[s_index];
-  const int nsym = nrec > RockRecord::VZ ? RockRecord::N_SYM3 : RockRecord::N_SYM2;
-  const int *sym = nrec > RockRecord::VZ ? RockRecord::SYM3 : RockRecord::SYM2;
+  const int *sym;
+  const int nsym = RockRecord::sym_components(domain->dimension, sym);
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int i = list[ii];
@@ -1078,8 +1078,8 @@ int PairSPHRockDamage::pack_forward_comm(int n, int *list, double *buf, int, int
 void PairSPHRockDamage::unpack_forward_comm(int n, int first, double *buf)
 {
   double **S = atom->darray[s_index];
-  const int nsym = nrec > RockRecord::VZ ? RockRecord::N_SYM3 : RockRecord::N_SYM2;
-  const int *sym = nrec > RockRecord::VZ ? RockRecord::SYM3 : RockRecord::SYM2;
+  const int *sym;
+  const int nsym = RockRecord::sym_components(domain->dimension, sym);
   int m = 0;
   for (int i = first; i < first + n; i++) {
     if (commflag == COMM_S) {
