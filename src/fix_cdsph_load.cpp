@@ -3,6 +3,10 @@
 
    fix ID group cdsph/load velocity vx vy vz normal x|y|z +|- area A
    fix ID group cdsph/load servo x|y|z +|- target sigma gain G vmax V area A [tol f] [hold N]
+   [measure G2]: the servo follows the mean normal stress along dir (compression positive) of the
+   intact rock particles (phase ROCK) of group G2, as pair sph/rock-damage has it, instead of the
+   face's reaction: the in-situ stress delivered to the interior, whatever share of the face's
+   load the boundary rows carry
    [tangential fixed|free]: free leaves the tangential motion to the forces (frictionless face)
    [ramp T]: velocity mode only, the prescribed velocity rises as (1 - cos(pi t/T))/2 over the
    first T seconds after the fix is defined (no impact wave from a sudden start)
@@ -25,21 +29,26 @@
    that pushes the face inwards while the stress is below target. In servo mode, once the stress is
    within tol (default 0.01) of the target for N consecutive steps (hold, default 100), the face
    stops and stays. Global scalar: the stress; vector: stress, travel along dir, velocity along dir,
-   and the work done on the particles by the face since the fix was defined (J; J per m of
+   the work done on the particles by the face since the fix was defined (J; J per m of
    thickness in 2D): the power of the force that holds the group's constrained velocity
-   components against the pair forces, -sum_i f_i . v_set, summed step by step.
+   components against the pair forces, -sum_i f_i . v_set, summed step by step, and the stress
+   the servo follows (the measure group's, or the reaction).
 ------------------------------------------------------------------------- */
 
 #include "fix_cdsph_load.h"
 
 #include "atom.h"
+#include "cdsph_interface.h"
+#include "cdsph_phase.h"
 #include "cdsph_util.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_store_atom.h"
+#include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "pair_sph_rock_damage.h"
 #include "update.h"
 
 #include <cmath>
@@ -60,7 +69,8 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), mode(0), dir(-1), sign(1.0), target(0.0), gain(0.0), vmax(0.0), tol(0.01),
     hold(100), held(0), stopped(0), area(0.0), slide(0), stress(0.0), disp(0.0), vnow(0.0),
     ramp(0.0), elapsed(0.0), work(0.0), zn(0.0), zt(0.0), captured(0), id_store(nullptr),
-    fstore(nullptr), ngroup(0)
+    fstore(nullptr), ngroup(0), mgroup_name(nullptr), mgroup(-1), mgroupbit(0), phase_index(-1),
+    measured(0.0), rock(nullptr)
 {
   vel[0] = vel[1] = vel[2] = 0.0;
   for (int k = 0; k < 3; k++) vlast[k] = vprev[k] = 0.0;
@@ -120,13 +130,29 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
+    if (strcmp(kw, "measure") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load measure", error);
+      if (mode != 1)
+        error->all(FLERR,
+                   "Fix cdsph/load {}: 'measure' is a servo keyword (the stress the servo "
+                   "follows): {} mode does not use it",
+                   arg[3], arg[3]);
+      if (group->find(arg[iarg + 1]) < 0)
+        error->all(FLERR, "Fix cdsph/load measure: expected a group ID, got '{}' (no such group)",
+                   arg[iarg + 1]);
+      delete[] mgroup_name;
+      mgroup_name = utils::strdup(arg[iarg + 1]);
+      mgroup = 0;    // found again in init(): groups can be deleted and defined anew
+      iarg += 2;
+      continue;
+    }
     // the keyword first: a trailing extra value is an unknown keyword, not a missing argument
     if (strcmp(kw, "target") && strcmp(kw, "gain") && strcmp(kw, "vmax") && strcmp(kw, "area") &&
         strcmp(kw, "tol") && strcmp(kw, "hold") && strcmp(kw, "ramp") && strcmp(kw, "impedance") &&
         strcmp(kw, "shear"))
       error->all(FLERR,
                  "Fix cdsph/load: unknown keyword '{}', expected normal, tangential, target, gain, "
-                 "vmax, area, tol, hold, ramp, impedance or shear",
+                 "vmax, area, tol, hold, measure, ramp, impedance or shear",
                  kw);
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix cdsph/load ") + kw, error);
     const bool servo_kw = !strcmp(kw, "target") || !strcmp(kw, "gain") || !strcmp(kw, "vmax") ||
@@ -199,7 +225,7 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -210,6 +236,7 @@ FixCDSPHLoad::~FixCDSPHLoad()
 {
   if (id_store && modify->nfix) modify->delete_fix(id_store);
   delete[] id_store;
+  delete[] mgroup_name;
 }
 
 void FixCDSPHLoad::post_constructor()
@@ -248,6 +275,51 @@ void FixCDSPHLoad::init()
     if (ngroup == 0)
       error->all(FLERR, "Fix cdsph/load {} absorb: group {} is empty", id, group->names[igroup]);
   }
+  if (mgroup_name) {
+    mgroup = group->find(mgroup_name);
+    if (mgroup < 0)
+      error->all(FLERR, "Fix cdsph/load {} measure: group {} does not exist any more", id,
+                 mgroup_name);
+    mgroupbit = group->bitmask[mgroup];
+    phase_index = CDSPH::find_custom_or_die(atom, error, "phase", 1, "Fix cdsph/load measure", 0);
+    rock = nullptr;
+    for (auto s : CDSPH::physics_styles(force))
+      if (!rock) rock = dynamic_cast<PairSPHRockDamage *>(s);
+    if (!rock)
+      error->all(FLERR,
+                 "Fix cdsph/load {} measure: needs pair style sph/rock-damage (alone or under "
+                 "hybrid) for the stress of the rock particles",
+                 id);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   servo 'measure': mean normal stress along dir, compression positive, of the intact rock
+   particles of the measure group (an error on every rank when there are none)
+------------------------------------------------------------------------- */
+
+double FixCDSPHLoad::measure_stress()
+{
+  const int *mask = atom->mask;
+  const int *phase = atom->ivector[phase_index];
+  const int *type = atom->type;
+  double loc[2] = {0.0, 0.0};
+  double sigma[6];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & mgroupbit) || phase[i] != CDSPH::ROCK || !rock->has_coefficients(type[i]))
+      continue;
+    rock->particle_stress(i, sigma);
+    loc[0] -= sigma[dir];
+    loc[1] += 1.0;
+  }
+  double glob[2];
+  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (glob[1] == 0.0)
+    error->all(FLERR,
+               "Fix cdsph/load {} measure: group {} holds no intact rock particle of "
+               "sph/rock-damage to measure",
+               id, group->names[mgroup]);
+  return glob[0] / glob[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -294,6 +366,7 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
   MPI_Allreduce(fsum, fall3, 3, MPI_DOUBLE, MPI_SUM, world);
   const double fall = fall3[dir];
   stress = sign * fall / area;    // the sample pushes the face outwards when compressed
+  measured = mgroup_name ? measure_stress() : stress;
   if (mode == 2) {
     absorb();
     return;
@@ -307,14 +380,14 @@ void FixCDSPHLoad::post_force(int /*vflag*/)
   if (mode == 1) {
     vset[0] = vset[1] = vset[2] = 0.0;
     if (!stopped) {
-      double u = gain * (target - stress) / target;
+      double u = gain * (target - measured) / target;
       u = (u > vmax) ? vmax : ((u < -vmax) ? -vmax : u);
       vset[dir] = -sign * u;
       // the hold count moves with the steps only: a run's set-up call repeats the last step's
       // forces, and counting it would stop a split run's servo one step before the
       // uninterrupted run's (tests/test_run_boundaries.py)
       if (!update->setupflag) {
-        if (fabs(stress - target) <= tol * target) {
+        if (fabs(measured - target) <= tol * target) {
           if (++held >= hold) stopped = 1;
         } else
           held = 0;
@@ -409,7 +482,8 @@ double FixCDSPHLoad::compute_vector(int n)
   if (n == 0) return stress;
   if (n == 1) return disp;
   if (n == 2) return vnow;
-  return work;
+  if (n == 3) return work;
+  return measured;
 }
 
 // record: a marker, then disp held stopped stress elapsed work [captured]; records written before

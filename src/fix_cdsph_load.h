@@ -38,8 +38,15 @@ class FixCDSPHLoad : public Fix {
   double target, gain, vmax, tol;
   int hold, held, stopped;
   double area;
-  int slide;         // 1: the face slides freely along the tangential directions
-  double stress;     // normal reaction stress on the group, compression positive (Pa)
+  int slide;        // 1: the face slides freely along the tangential directions
+  double stress;    // normal reaction stress on the group, compression positive (Pa)
+  // servo 'measure G': the servo follows the mean normal stress along dir (compression positive)
+  // of the intact rock particles of group G instead of the face's reaction
+  char *mgroup_name;
+  int mgroup, mgroupbit, phase_index;
+  double measured;    // the stress the servo follows (the reaction without 'measure')
+  class PairSPHRockDamage *rock;
+  double measure_stress();
   double disp;       // travel of the group along dir since the fix was defined (m)
   double vnow;       // current velocity along dir
   double ramp;       // velocity mode: duration of the smooth start (s), 0 = none

@@ -406,6 +406,14 @@ LOAD = [
     (SERVO + "normal x +", "Fix cdsph/load servo: 'normal' is for velocity mode"),
     (VEL + "area 1 target 1e6",
      "Fix cdsph/load velocity: 'target' is a servo keyword (target, gain, vmax, tol, hold)"),
+    (SERVO + "measure", missing("fix cdsph/load measure")),
+    (SERVO + "measure nogroup",
+     "Fix cdsph/load measure: expected a group ID, got 'nogroup' (no such group)"),
+    (VEL + "area 1 measure all", "Fix cdsph/load velocity: 'measure' is a servo keyword"),
+    (PHASE + "pair_style zero 1.0\npair_coeff * *\n" + SERVO + "measure all\n" + RUN,
+     "Fix cdsph/load l measure: needs pair style sph/rock-damage"),
+    (STATE + ROCK_OK + SERVO + "measure all\n" + RUN,
+     "Fix cdsph/load l measure: group all holds no intact rock particle"),
 ]
 
 # ---------------------------------------------------------------------------- compute sph/probe

@@ -72,3 +72,53 @@ def test_hoop_stress_within_five_percent_of_kirsch(kirsch):
                    "lattice-cut opening and the domain's corners carry tension")
 def test_no_tension_above_half_a_megapascal(kirsch):
     assert kirsch["last"][:, 5].max() < 0.5e6, f"{kirsch['last'][:, 5].max():.4g} Pa"
+
+
+# ------------------------------------------------------- servo on the interior: -var servo rings
+
+def ring_run(tmp, np_):
+    """qys_kirsch.in at dx 2 m (1,554 particles) with both servos on the rock of the full rings
+    r = 8 ... 33 m: the thermo's last values and the final stresses."""
+    from cdsph import io
+
+    run_lmp(QYS / "qys_kirsch.in", tmp, cwd=QYS, np=np_, timeout=300,
+            vars={"out": tmp / "k", "t_dump": 0, "dx": 2.0, "t_end": 1.0, "servo": "rings"})
+    lg = io.read_log(tmp / "log.lammps")
+    last = {k: float(lg.thermo(k)[-1]) for k in ("f_ltop[1]", "f_ltop[5]", "f_lrgt[1]",
+                                                  "f_lrgt[5]")}
+    f = io.read_dump(tmp / "k.stress.dump")[-1].data
+    return last, f
+
+
+@pytest.fixture(scope="module")
+def rings(tmp_path_factory):
+    return {n: ring_run(tmp_path_factory.mktemp(f"rings{n}"), n) for n in (1, 2)}
+
+
+def test_rings_servo_delivers_kirsch_far_field(rings):
+    """fix cdsph/load ... measure: the servos follow the rings' mean stress, not the faces'
+    reaction. On a full ring Kirsch's mean sigma_yy is sv and its mean sigma_xx is sh at every
+    radius (the cos 2 theta and sin 2 theta terms average out), so at the end the rings carry
+    10 and 5 MPa within 0.5% (the servos' tolerance 0.2%, plus what the field drifts after they
+    stop: 0.1% measured), read from the particles' own stresses (compute cdsph/atom, final
+    positions) and from the fixes' measure (vector 5), which agree within 0.2% (a few particles
+    cross r = 8 or 33 m between the group's definition and the end). The faces' reactions are
+    higher by the share their rows carry: at dx 2 m more than 5% (with the default servo on the
+    reaction the rings carry 8.8% less than sv: docs/qys.md)."""
+    last, f = rings[1]
+    r = np.hypot(f["x"] - 35.0, f["y"] - 35.0)
+    sel = (f["i_phase"] == 1) & (r > 8.0) & (r < 33.0)
+    syy, sxx = -f["c_cs[2]"][sel].mean(), -f["c_cs[1]"][sel].mean()
+    assert abs(syy / 10e6 - 1) < 0.005 and abs(sxx / 5e6 - 1) < 0.005, (syy, sxx)
+    assert abs(last["f_ltop[5]"] / syy - 1) < 0.002 and abs(last["f_lrgt[5]"] / sxx - 1) < 0.002
+    assert last["f_ltop[1]"] > 1.05 * last["f_ltop[5]"], last
+
+
+def test_rings_servo_same_on_two_ranks(rings):
+    """The measure is a sum over ranks (MPI_Allreduce): 2 ranks give the same far field and
+    reactions within 1e-6 (round-off in the sum's order; the servos stop at the same step)."""
+    (a, fa), (b, fb) = rings[1], rings[2]
+    for k in a:
+        assert abs(a[k] / b[k] - 1) < 1e-6, (k, a[k], b[k])
+    ia, ib = np.argsort(fa["id"]), np.argsort(fb["id"])
+    np.testing.assert_allclose(fb["c_cs[2]"][ib], fa["c_cs[2]"][ia], rtol=1e-6, atol=1e-3 * 1e6)
