@@ -118,32 +118,8 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
       continue;
     }
-    if (strcmp(kw, "tangential") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load tangential", error);
-      if (strcmp(arg[iarg + 1], "fixed") == 0)
-        slide = 0;
-      else if (strcmp(arg[iarg + 1], "free") == 0)
-        slide = 1;
-      else
-        error->all(FLERR, "Fix cdsph/load tangential: expected 'fixed' or 'free', got '{}'",
-                   arg[iarg + 1]);
-      iarg += 2;
-      continue;
-    }
-    if (strcmp(kw, "measure") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load measure", error);
-      if (mode != 1)
-        error->all(FLERR,
-                   "Fix cdsph/load {}: 'measure' is a servo keyword (the stress the servo "
-                   "follows): {} mode does not use it",
-                   arg[3], arg[3]);
-      if (group->find(arg[iarg + 1]) < 0)
-        error->all(FLERR, "Fix cdsph/load measure: expected a group ID, got '{}' (no such group)",
-                   arg[iarg + 1]);
-      delete[] mgroup_name;
-      mgroup_name = utils::strdup(arg[iarg + 1]);
-      mgroup = 0;    // found again in init(): groups can be deleted and defined anew
-      iarg += 2;
+    if (const int next = parse_choice(iarg, narg, arg)) {
+      iarg = next;
       continue;
     }
     // the keyword first: a trailing extra value is an unknown keyword, not a missing argument
@@ -230,6 +206,43 @@ FixCDSPHLoad::FixCDSPHLoad(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 0;
   extvector = 0;
   restart_global = 1;
+}
+
+/* ----------------------------------------------------------------------
+   the keywords that take a word: 'tangential fixed|free' and servo 'measure G'; the index after
+   the keyword's value, 0 when arg[iarg] is neither
+------------------------------------------------------------------------- */
+
+int FixCDSPHLoad::parse_choice(int iarg, int narg, char **arg)
+{
+  const char *kw = arg[iarg];
+  if (strcmp(kw, "tangential") == 0) {
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load tangential", error);
+    if (strcmp(arg[iarg + 1], "fixed") == 0)
+      slide = 0;
+    else if (strcmp(arg[iarg + 1], "free") == 0)
+      slide = 1;
+    else
+      error->all(FLERR, "Fix cdsph/load tangential: expected 'fixed' or 'free', got '{}'",
+                 arg[iarg + 1]);
+    return iarg + 2;
+  }
+  if (strcmp(kw, "measure") == 0) {
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix cdsph/load measure", error);
+    if (mode != 1)
+      error->all(FLERR,
+                 "Fix cdsph/load {}: 'measure' is a servo keyword (the stress the servo "
+                 "follows): {} mode does not use it",
+                 arg[3], arg[3]);
+    if (group->find(arg[iarg + 1]) < 0)
+      error->all(FLERR, "Fix cdsph/load measure: expected a group ID, got '{}' (no such group)",
+                 arg[iarg + 1]);
+    delete[] mgroup_name;
+    mgroup_name = utils::strdup(arg[iarg + 1]);
+    mgroup = 0;    // found again in init(): groups can be deleted and defined anew
+    return iarg + 2;
+  }
+  return 0;
 }
 
 FixCDSPHLoad::~FixCDSPHLoad()

@@ -64,6 +64,7 @@ class FixCDSPHLoad : public Fix {
   class FixStoreAtom *fstore;
   bigint ngroup;
   void absorb();
+  int parse_choice(int, int, char **);
 };
 
 }    // namespace LAMMPS_NS
