@@ -122,3 +122,15 @@ def test_rings_servo_same_on_two_ranks(rings):
         assert abs(a[k] / b[k] - 1) < 1e-6, (k, a[k], b[k])
     ia, ib = np.argsort(fa["id"]), np.argsort(fb["id"])
     np.testing.assert_allclose(fb["c_cs[2]"][ib], fa["c_cs[2]"][ia], rtol=1e-6, atol=1e-3 * 1e6)
+
+
+@pytest.mark.parametrize("name,value,expected", [
+    ("servo", "reaction", "servo must be face, interior or rings, got reaction"),
+    ("faces", "half", "faces must be split or full, got half"),
+])
+def test_bad_face_options_are_refused_by_name(tmp_path, name, value, expected):
+    """The deck stops (quit 1, before the box exists) naming the variable and what it expected."""
+    p = run_lmp(QYS / "qys_kirsch.in", tmp_path, cwd=QYS, check=False,
+                vars={name: value, "out": tmp_path / "x"})
+    assert p.returncode != 0 and expected in p.stdout, p.stdout[-800:]
+    assert "Created" not in p.stdout
