@@ -7,6 +7,8 @@ Kirsch reference over the same particles, within 5% at the default spacing; the 
 the rows static; no principal tension above 0.5 MPa anywhere. Measured at the default dx 1 m
 (2026-12-15): crown -37%, sidewall -22% (dx 0.5 m: -12% and -11%), static to 0.01%, largest
 tension 2.8 MPa at the stair corners of the lattice-cut opening and at the domain's corners.
+With ``-var servo rings`` (fix cdsph/load's ``measure``) the servos set the far field, the mean
+stress of the full rings r = 8 ... 33 m, to Kirsch's sv and sh (tests below, at dx 2 m).
 """
 
 from __future__ import annotations
