@@ -136,3 +136,27 @@ def test_bad_face_options_are_refused_by_name(tmp_path, name, value, expected):
                 vars={name: value, "out": tmp_path / "x"})
     assert p.returncode != 0 and expected in p.stdout, p.stdout[-800:]
     assert "Created" not in p.stdout
+
+
+def hoop_last_quarter(tmp, vars_, np_):
+    """qys_kirsch.in's crown and sidewall hoop stress, the mean of the last quarter of its rows."""
+    run_lmp(QYS / "qys_kirsch.in", tmp, cwd=QYS, np=np_, timeout=1800,
+            vars={"out": tmp / "k", "t_dump": 0, **vars_})
+    rows = np.loadtxt(tmp / "k.dat", comments="#")
+    last = rows[rows[:, 0] >= 0.75 * rows[-1, 0]]
+    return last[:, 1].mean(), last[:, 2].mean()
+
+
+@pytest.mark.slow
+def test_window_gives_the_uniform_hoop_stress_with_the_far_field_servoed(tmp_path):
+    """Issue 16 item 3 at dx_fine 0.4 m: a 0.4 m window (margin 12 m) in 0.8 m rock gives the
+    crown's and the sidewall's hoop stress of the uniform 0.4 m run within 2% (the issue's
+    tolerance), with both runs' far field servoed to Kirsch's (-var servo rings). Measured
+    2026-12-25 (bench/multires.py --dx 0.8 --dx-fine 0.4 --t-end 1.2 --var servo=rings): +0.73%
+    and +0.29%; with the scene's face servos the sidewall misses (-3.42%: the coarse faces' rows
+    take more of the load). About 5 minutes on 2 ranks."""
+    common = {"t_end": 1.2, "servo": "rings"}
+    uni = hoop_last_quarter(tmp_path / "uniform", {**common, "dx": 0.4}, 2)
+    two = hoop_last_quarter(tmp_path / "bands", {**common, "dx": 0.8, "dx_fine": 0.4}, 2)
+    dev = np.array(two) / np.array(uni) - 1
+    assert np.all(np.abs(dev) < 0.02), f"crown {dev[0]:+.2%}, sidewall {dev[1]:+.2%}"
