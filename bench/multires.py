@@ -33,6 +33,7 @@ from scipy.spatial import cKDTree
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "python"))
 from cdsph import io, launch  # noqa: E402
+from cdsph.reference import kirsch_xy  # noqa: E402
 
 _MEM = re.compile(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes")
 _REF = re.compile(r"sigma_t_crown = ([-0-9.e+]+) Pa, sigma_t_wall = ([-0-9.e+]+) Pa")
@@ -55,32 +56,31 @@ def odd_even(frame: dict, centre=35.0, a=5.0, size=70.0) -> float:
     return float(np.sqrt(np.mean(resid ** 2)) / np.mean(p[inner]))
 
 
-def kirsch_xy(x, y, centre=35.0, a=5.0, sv=10e6, sh=5e6):
-    """Kirsch's sigma_xx and sigma_yy (compression positive) at (x, y): far field sh horizontal,
-    sv vertical, a circular opening of radius a."""
-    r = np.hypot(x - centre, y - centre)
-    th = np.arctan2(y - centre, x - centre)
-    q2, q4 = (a / r) ** 2, (a / r) ** 4
-    m, d = 0.5 * (sh + sv), 0.5 * (sh - sv)
-    srr = m * (1 - q2) + d * (1 - 4 * q2 + 3 * q4) * np.cos(2 * th)
-    stt = m * (1 + q2) - d * (1 + 3 * q4) * np.cos(2 * th)
-    srt = -d * (1 + 2 * q2 - 3 * q4) * np.sin(2 * th)
-    c, s = np.cos(th), np.sin(th)
-    return (srr * c * c + stt * s * s - 2 * srt * s * c,
-            srr * s * s + stt * c * c + 2 * srt * s * c)
-
-
-def far_components(dump: Path, centre=35.0) -> tuple[float, float]:
+def far_components(dump: Path, centre=35.0, volume=False) -> tuple[float, float]:
     """The far field's horizontal and vertical stress: the mean sigma_xx and sigma_yy
     (compression positive) of the intact particles in the full rings r = 8 ... 33 m, each over
-    Kirsch's mean at the same positions, minus 1 (what the faces deliver of sh and of sv)."""
+    Kirsch's mean at the same positions, minus 1 (what the faces deliver of sh and of sv).
+    volume=True: both means weighted by the particles' volumes m / rho (what the rings servo
+    follows), else plain means over the particles (the measure of the protocol)."""
     f = io.read_dump(dump)[-1].data
     x, y = f["x"], f["y"]
     r = np.hypot(x - centre, y - centre)
     sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
     kxx, kyy = kirsch_xy(x[sel], y[sel], centre)
-    return (float(-f["c_cs[1]"][sel].mean() / kxx.mean() - 1),
-            float(-f["c_cs[2]"][sel].mean() / kyy.mean() - 1))
+    w = f["mass"][sel] / f["c_rho_k"][sel] if volume else np.ones(sel.sum())
+    return (float(np.average(-f["c_cs[1]"][sel], weights=w) / np.average(kxx, weights=w) - 1),
+            float(np.average(-f["c_cs[2]"][sel], weights=w) / np.average(kyy, weights=w) - 1))
+
+
+def kirsch_plain_bias(dump: Path, centre=35.0) -> tuple[float, float]:
+    """Kirsch's own plain mean sigma_xx / sh - 1 and sigma_yy / sv - 1 over the particles of the
+    rings r = 8 ... 33 m: zero on a uniform lattice, not where the rings span bands of different
+    spacing (what a servo on the plain mean would set the far field off by)."""
+    f = io.read_dump(dump)[-1].data
+    r = np.hypot(f["x"] - centre, f["y"] - centre)
+    sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
+    kxx, kyy = kirsch_xy(f["x"][sel], f["y"][sel], centre)
+    return float(kxx.mean() / 5e6 - 1), float(kyy.mean() / 10e6 - 1)
 
 
 def far_field(frame: dict, centre=35.0) -> float:
@@ -106,7 +106,9 @@ def run(work: Path, name: str, vars_: dict, np_: int) -> dict:
     return {"atoms": n, "loop": sum(lg.loop_times), "bytes": mem[-1] * 2 ** 20 * np_ / n,
             "crown": last[1], "wall": last[2], "u_crown": last[3], "u_wall": last[4],
             "ref": ref, "odd_even": odd_even(frame := last_frame(work / f"{name}.dump")),
-            "far": far_field(frame), "far_xy": far_components(work / f"{name}.stress.dump")}
+            "far": far_field(frame), "far_xy": far_components(work / f"{name}.stress.dump"),
+            "far_xy_vol": far_components(work / f"{name}.stress.dump", volume=True),
+            "bias": kirsch_plain_bias(work / f"{name}.stress.dump")}
 
 
 def main() -> int:
@@ -148,6 +150,9 @@ def main() -> int:
     for r, name in ((uni, "uniform"), (two, "two bands")):
         print(f"{name}: far-field sigma_xx {r['far_xy'][0]:+.2%}, sigma_yy {r['far_xy'][1]:+.2%} "
               "of Kirsch's at the same particles (rings r = 8 ... 33 m)")
+        print(f"{name}: the same, volume-weighted: sigma_xx {r['far_xy_vol'][0]:+.2%}, sigma_yy "
+              f"{r['far_xy_vol'][1]:+.2%}; Kirsch's own plain mean over these particles: "
+              f"sigma_xx {r['bias'][0]:+.2%} of sh, sigma_yy {r['bias'][1]:+.2%} of sv")
     deh = two["far_xy"][0] - uni["far_xy"][0]
     dev = two["far_xy"][1] - uni["far_xy"][1]
     for key, (kh, kv) in (("crown", (3.0, -1.0)), ("wall", (-1.0, 3.0))):

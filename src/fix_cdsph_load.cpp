@@ -307,8 +307,9 @@ void FixCDSPHLoad::init()
 }
 
 /* ----------------------------------------------------------------------
-   servo 'measure': mean normal stress along dir, compression positive, of the intact rock
-   particles of the measure group (an error on every rank when there are none)
+   servo 'measure': the volume-weighted mean normal stress along dir (V_i = m_i / rho_i, so that
+   particles of different spacing count by the space they fill), compression positive, of the
+   intact rock particles of the measure group (an error on every rank when there are none)
 ------------------------------------------------------------------------- */
 
 double FixCDSPHLoad::measure_stress()
@@ -316,14 +317,18 @@ double FixCDSPHLoad::measure_stress()
   const int *mask = atom->mask;
   const int *phase = atom->ivector[phase_index];
   const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const double *rho = atom->rho;
   double loc[2] = {0.0, 0.0};
   double sigma[6];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & mgroupbit) || phase[i] != CDSPH::ROCK || !rock->has_coefficients(type[i]))
       continue;
     rock->particle_stress(i, sigma);
-    loc[0] -= sigma[dir];
-    loc[1] += 1.0;
+    const double vol = (rmass ? rmass[i] : mass[type[i]]) / rho[i];
+    loc[0] -= vol * sigma[dir];
+    loc[1] += vol;
   }
   double glob[2];
   MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);

@@ -116,6 +116,31 @@ def test_rings_servo_delivers_kirsch_far_field(rings):
     assert last["f_ltop[1]"] > 1.05 * last["f_ltop[5]"], last
 
 
+def test_rings_servo_weights_by_volume_across_bands(tmp_path):
+    """With a window of 1 m particles in 2 m rock (margin 12 m) the rings r = 8 ... 33 m span
+    both bands, and a plain mean over particles counts the window's four times per area. The
+    servos follow the volume-weighted mean (V = m / rho), so the rings' volume-weighted stress is
+    Kirsch's volume-weighted mean at the same particles within 0.5%, the uniform test's tolerance
+    (measured 2026-12-25: +0.25% / -0.16%; with a plain-mean servo, the measure before that day,
+    +2.10% / -0.14%, and Kirsch's own plain mean over these particles is -0.46% / +0.23% off sh
+    and sv)."""
+    from cdsph import io
+    from cdsph.reference import kirsch_xy
+
+    run_lmp(QYS / "qys_kirsch.in", tmp_path, cwd=QYS, timeout=300,
+            vars={"out": tmp_path / "k", "t_dump": 0, "dx": 2.0, "dx_fine": 1.0, "t_end": 1.0,
+                  "servo": "rings"})
+    f = io.read_dump(tmp_path / "k.stress.dump")[-1].data
+    r = np.hypot(f["x"] - 35.0, f["y"] - 35.0)
+    sel = (f["i_phase"] == 1) & (r > 8.0) & (r < 33.0)
+    vol = f["mass"][sel] / f["c_rho_k"][sel]
+    assert vol.max() > 3.5 * vol.min()      # both bands in the rings
+    kxx, kyy = kirsch_xy(f["x"][sel], f["y"][sel])
+    eh = np.average(-f["c_cs[1]"][sel], weights=vol) / np.average(kxx, weights=vol) - 1
+    ev = np.average(-f["c_cs[2]"][sel], weights=vol) / np.average(kyy, weights=vol) - 1
+    assert abs(eh) < 0.005 and abs(ev) < 0.005, (eh, ev)
+
+
 def test_rings_servo_same_on_two_ranks(rings):
     """The measure is a sum over ranks (MPI_Allreduce): 2 ranks give the same far field and
     reactions within 1e-6 (round-off in the sum's order; the servos stop at the same step)."""

@@ -1,4 +1,4 @@
-"""Published and analytic references for the water benchmarks."""
+"""Published and analytic references for the water benchmarks, and Kirsch's opening."""
 
 from __future__ import annotations
 
@@ -33,3 +33,18 @@ def hydrostatic_pressure(depth, rho0: float, c0: float, g: float = G):
     k = rho0 * g / B
     d = np.clip(np.asarray(depth, dtype=float), 0.0, None)
     return B * ((1.0 + 6.0 * k * d / 7.0) ** (7.0 / 6.0) - 1.0)
+
+
+def kirsch_xy(x, y, centre=35.0, a=5.0, sv=10e6, sh=5e6):
+    """Kirsch's sigma_xx and sigma_yy (compression positive) at (x, y): far field sh horizontal,
+    sv vertical, a circular opening of radius a."""
+    r = np.hypot(x - centre, y - centre)
+    th = np.arctan2(y - centre, x - centre)
+    q2, q4 = (a / r) ** 2, (a / r) ** 4
+    m, d = 0.5 * (sh + sv), 0.5 * (sh - sv)
+    srr = m * (1 - q2) + d * (1 - 4 * q2 + 3 * q4) * np.cos(2 * th)
+    stt = m * (1 + q2) - d * (1 + 3 * q4) * np.cos(2 * th)
+    srt = -d * (1 + 2 * q2 - 3 * q4) * np.sin(2 * th)
+    c, s = np.cos(th), np.sin(th)
+    return (srr * c * c + stt * s * s - 2 * srt * s * c,
+            srr * s * s + stt * c * c + 2 * srt * s * c)
