@@ -105,8 +105,7 @@ def test_rings_servo_delivers_kirsch_far_field(rings):
     stop: 0.1% measured), read from the particles' own stresses (compute cdsph/atom, final
     positions) and from the fixes' measure (vector 5), which agree within 0.2% (a few particles
     cross r = 8 or 33 m between the group's definition and the end). The faces' reactions are
-    higher by the share their rows carry: at dx 2 m more than 5% (with the default servo on the
-    reaction the rings carry 8.8% less than sv: docs/qys.md)."""
+    higher by the share their rows carry: at dx 2 m more than 5%."""
     last, f = rings[1]
     r = np.hypot(f["x"] - 35.0, f["y"] - 35.0)
     sel = (f["i_phase"] == 1) & (r > 8.0) & (r < 33.0)
