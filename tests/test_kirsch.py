@@ -176,9 +176,9 @@ def test_window_gives_the_uniform_hoop_stress_with_the_far_field_servoed(tmp_pat
     """Issue 16 item 3 at dx_fine 0.4 m: a 0.4 m window (margin 12 m) in 0.8 m rock gives the
     crown's and the sidewall's hoop stress of the uniform 0.4 m run within 2% (the issue's
     tolerance), with both runs' far field servoed to Kirsch's (-var servo rings). Measured
-    2026-12-25 (bench/multires.py --dx 0.8 --dx-fine 0.4 --t-end 1.2 --var servo=rings): +0.73%
-    and +0.29%; with the scene's face servos the sidewall misses (-3.42%: the coarse faces' rows
-    take more of the load). About 5 minutes on 2 ranks."""
+    2026-12-25 (bench/multires.py --dx 0.8 --dx-fine 0.4 --t-end 1.2 --var servo=rings, the
+    volume-weighted servo): -1.22% and +0.56%; with the scene's face servos the sidewall misses
+    (-3.42%: the coarse faces' rows take more of the load). About 5 minutes on 2 ranks."""
     common = {"t_end": 1.2, "servo": "rings"}
     uni = hoop_last_quarter(tmp_path / "uniform", {**common, "dx": 0.4}, 2)
     two = hoop_last_quarter(tmp_path / "bands", {**common, "dx": 0.8, "dx_fine": 0.4}, 2)
