@@ -299,7 +299,7 @@ def test_crack_counts_never_decrease(ucs_elastic):
      "Fix cdsph/load l velocity: vz = -1 in a 2D run: expected 0"),
     ("fix l all cdsph/load velocity 0 -1 0 normal y + area 1 3",
      "Fix cdsph/load: unknown keyword '3', expected normal, tangential, target, gain, vmax, area, "
-     "tol, hold, ramp, impedance or shear"),
+     "tol, hold, measure, ramp, impedance or shear"),
     ("fix l all cdsph/load velocity 0 -1 0 normal y + area 1 tangential slippery",
      "Fix cdsph/load tangential: expected 'fixed' or 'free', got 'slippery'"),
     ("fix f all cdsph/fracture weibull 20 5", "Fix cdsph/fracture needs at least one 'strength type c phi sigma_t'"),
