@@ -56,17 +56,22 @@ def odd_even(frame: dict, centre=35.0, a=5.0, size=70.0) -> float:
     return float(np.sqrt(np.mean(resid ** 2)) / np.mean(p[inner]))
 
 
+def rings_with_kirsch(dump: Path, centre=35.0):
+    """The stress dump's last frame, the selection of its intact particles in the full rings
+    r = 8 ... 33 m, and Kirsch's sigma_xx and sigma_yy at them."""
+    f = io.read_dump(dump)[-1].data
+    r = np.hypot(f["x"] - centre, f["y"] - centre)
+    sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
+    return (f, sel, *kirsch_xy(f["x"][sel], f["y"][sel], centre))
+
+
 def far_components(dump: Path, centre=35.0, volume=False) -> tuple[float, float]:
     """The far field's horizontal and vertical stress: the mean sigma_xx and sigma_yy
     (compression positive) of the intact particles in the full rings r = 8 ... 33 m, each over
     Kirsch's mean at the same positions, minus 1 (what the faces deliver of sh and of sv).
     volume=True: both means weighted by the particles' volumes m / rho (what the rings servo
     follows), else plain means over the particles (the measure of the protocol)."""
-    f = io.read_dump(dump)[-1].data
-    x, y = f["x"], f["y"]
-    r = np.hypot(x - centre, y - centre)
-    sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
-    kxx, kyy = kirsch_xy(x[sel], y[sel], centre)
+    f, sel, kxx, kyy = rings_with_kirsch(dump, centre)
     w = f["mass"][sel] / f["c_rho_k"][sel] if volume else np.ones(sel.sum())
     return (float(np.average(-f["c_cs[1]"][sel], weights=w) / np.average(kxx, weights=w) - 1),
             float(np.average(-f["c_cs[2]"][sel], weights=w) / np.average(kyy, weights=w) - 1))
@@ -76,10 +81,7 @@ def kirsch_plain_bias(dump: Path, centre=35.0) -> tuple[float, float]:
     """Kirsch's own plain mean sigma_xx / sh - 1 and sigma_yy / sv - 1 over the particles of the
     rings r = 8 ... 33 m: zero on a uniform lattice, not where the rings span bands of different
     spacing (what a servo on the plain mean would set the far field off by)."""
-    f = io.read_dump(dump)[-1].data
-    r = np.hypot(f["x"] - centre, f["y"] - centre)
-    sel = (f["i_phase"] == 1) & (r > 8) & (r < 33)
-    kxx, kyy = kirsch_xy(f["x"][sel], f["y"][sel], centre)
+    _, _, kxx, kyy = rings_with_kirsch(dump, centre)
     return float(kxx.mean() / 5e6 - 1), float(kyy.mean() / 10e6 - 1)
 
 

@@ -3,8 +3,9 @@
 
    fix ID group cdsph/load velocity vx vy vz normal x|y|z +|- area A
    fix ID group cdsph/load servo x|y|z +|- target sigma gain G vmax V area A [tol f] [hold N]
-   [measure G2]: the servo follows the mean normal stress along dir (compression positive) of the
-   intact rock particles (phase ROCK) of group G2, as pair sph/rock-damage has it, instead of the
+   [measure G2]: the servo follows the volume-weighted mean normal stress along dir (compression
+   positive) of the intact rock particles (phase ROCK) of group G2, as pair sph/rock-damage has
+   it (V_i = m_i / rho_i, so that bands of different spacing count by area), instead of the
    face's reaction: the in-situ stress delivered to the interior, whatever share of the face's
    load the boundary rows carry
    [tangential fixed|free]: free leaves the tangential motion to the forces (frictionless face)
