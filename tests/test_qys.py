@@ -214,6 +214,31 @@ def test_risk_ranking_and_paper_order(tmp_path):
     assert qys.order_agreement(rev, "roof") == 0.0
 
 
+def test_stage_change_tells_a_threshold_flip_from_a_change_of_outcome():
+    """Runs built by detect() on synthetic curves whose cave speed peaks at 5.7 and 4.7 m/s (the
+    two sides of v_fast 5 m/s, both within the 1.25 band) differ by one stage (IV against III):
+    a speed-threshold flip; 23.5 against 4.7 m/s is a change of outcome; a measuring point that
+    moved 9 cm against 12 cm (d_slide 0.1 m) a slide-threshold flip, 1 cm against 0.66 m a
+    change of outcome; two IVs at 10.6 and 10.7 m/s are kept, at 5.5 and 10 m/s kept but
+    marginal (the 5.5 m/s run is within the band)."""
+    t, s, p, v0 = synthetic()
+
+    def run(vpk, disp):
+        st = qys.detect(t, s, p, v0 * vpk / 23.5, disp=np.full_like(t, disp) * (t > 0.35))
+        return qys.Result("qys_roof_0", "roof", 0, st, disp, 10, 5, 2.0)
+
+    a, b = run(5.7, 9.1), run(4.7, 9.3)
+    assert (a.stages.stage, b.stages.stage) == (4, 3)
+    assert qys.stage_change(a, b) == "speed-threshold flip"
+    assert qys.stage_change(run(23.5, 9.1), b) == "change of outcome"
+    c, d = run(1.0, 0.09), run(1.0, 0.12)
+    assert (c.stages.stage, d.stages.stage) == (2, 3)
+    assert qys.stage_change(c, d) == "slide-threshold flip"
+    assert qys.stage_change(run(1.0, 0.01), run(1.0, 0.66)) == "change of outcome"
+    assert qys.stage_change(run(10.6, 9.0), run(10.7, 8.5)) == "kept"
+    assert qys.stage_change(run(5.5, 9.0), run(10.0, 8.5)) == "kept, marginal"
+
+
 # ------------------------------------------------------------------------- sweep and report
 
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="needs mpirun")

@@ -305,6 +305,44 @@ def rank(results: list[Result]) -> list[Result]:
     return sorted(results, key=lambda r: r.risk)
 
 
+# How near its thresholds a stage lies (docs/speed_accuracy.md, "How near its thresholds each
+# stage lies"): a criterion is marginal when its ratio to its threshold lies within this factor
+# of 1 (the convergence protocol's 20% tolerance on the collapsed area, as a ratio: 1 / 0.8).
+MARGIN_BAND = 1.25
+
+
+def margins(r: Result, d_slide: float = 0.1, v_fast: float = 5.0) -> dict[str, float]:
+    """The ratios of a run's deciding quantities to detect()'s thresholds: ``slide`` =
+    disp_max / d_slide (stage III), ``speed`` = v_PP / v_fast (stage IV)."""
+    return {"slide": r.disp_max / d_slide, "speed": (r.stages.v_PP or 0.0) / v_fast}
+
+
+def _marginal(ratio: float, band: float) -> bool:
+    return 1.0 / band <= ratio <= band
+
+
+# the criteria that decide a stage kept by both runs: II (not III: the slide), III (the slide
+# passed, the speed not), IV (the speed)
+_DECIDING = {1: (), 2: ("slide",), 3: ("slide", "speed"), 4: ("speed",)}
+
+
+def stage_change(a: Result, b: Result, band: float = MARGIN_BAND, **thresholds) -> str:
+    """What separates the stages of two runs of one scenario: 'kept', 'kept, marginal' (the
+    deciding criterion within ``band`` of its threshold in either run), 'slide-threshold flip'
+    (II against III, disp_max marginal in both), 'speed-threshold flip' (III against IV, v_PP
+    marginal in both) or 'change of outcome' (any other change). ``thresholds``: d_slide,
+    v_fast as in detect(). A diagnostic: the stage itself is detect()'s."""
+    ma, mb = margins(a, **thresholds), margins(b, **thresholds)
+    sa, sb = a.stages.stage, b.stages.stage
+    if sa == sb:
+        near = any(_marginal(m[c], band) for c in _DECIDING[sa] for m in (ma, mb))
+        return "kept, marginal" if near else "kept"
+    crit = {(2, 3): "slide", (3, 4): "speed"}.get((min(sa, sb), max(sa, sb)))
+    if crit and _marginal(ma[crit], band) and _marginal(mb[crit], band):
+        return f"{crit}-threshold flip"
+    return "change of outcome"
+
+
 def order_agreement(results: list[Result], side: str) -> float | None:
     """Fraction of the pairs of dips that the paper orders (PAPER_ORDER) which our risk ranking
     orders the same way (1: same order; None: fewer than two dips of that side)."""
