@@ -488,7 +488,9 @@ void PairSPHDPContact::init_style()
   if (!atom->vest_flag)
     error->all(FLERR, "Pair style sph/dp-contact requires atom_style sph (per-atom vest)");
 
-  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  // 'neighbors contact': the history lives on the style's own list (init_list), so LAMMPS' list
+  // needs no history flag and is a skip list of the master (no second list built from the bins)
+  neighbor->add_request(this, trim ? 0 : NeighConst::REQ_HISTORY);
   // the contact list holds the pairs within d0 + skin at a build: it misses none only if a build
   // comes before any atom has moved half the skin
   if (trim && (neighbor->every > 1 || neighbor->delay > 0 || !neighbor->dist_check) &&

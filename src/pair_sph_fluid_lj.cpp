@@ -155,7 +155,7 @@ void PairSPHFluidLJ::grow(int n)
   memory->create(pres, nmax, "sph/fluid-lj:pres");
   memory->create(pk, nmax, "sph/fluid-lj:pk");
   memory->create(acc, nmax, "sph/fluid-lj:acc");
-  memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");
+  if (xsph_eps > 0.0) memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");    // else never read
   memory->create(wsum, nmax, 6, "sph/fluid-lj:wsum");
   memory->create(wvel, nmax, 3, "sph/fluid-lj:wvel");
 }
@@ -168,7 +168,7 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
 
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  if (nall > nmax) grow(atom->nmax);
+  if (nall > nmax || (xsph_eps > 0.0 && !xsph)) grow(MAX(atom->nmax, nmax));
 
   // pressure once per particle (local and ghost: ghost rho arrives with atom_style sph comm)
   const double *rho = atom->rho;
@@ -1342,6 +1342,7 @@ void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairSPHFluidLJ::memory_usage()
 {
-  return (double) nmax * (sizeof(PairAtom) + sizeof(PairAcc) + 13.0 * sizeof(double)) +
+  return (double) nmax *
+      (sizeof(PairAtom) + sizeof(PairAcc) + (xsph ? 13.0 : 10.0) * sizeof(double)) +
       (double) wpairs.capacity() * sizeof(int);
 }
