@@ -56,7 +56,7 @@ using namespace LAMMPS_NS;
 using namespace CDSPH;
 
 static constexpr double UNSET = -1.0;
-enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE, COMM_WALLCHECK };
+enum { COMM_XSPH, COMM_WALLSUM, COMM_WALLSTATE, COMM_WALLCHECK, COMM_MEMBER };
 
 /* ---------------------------------------------------------------------- */
 
@@ -91,6 +91,9 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   chi = r0 = chi_set = r0_set = nullptr;
   phase_index = -1;
   nmax = 0;
+  slot = nullptr;
+  nw = nwmax = 0;
+  member_build = -1;
   pres = nullptr;
   pk = nullptr;
   acc = nullptr;
@@ -107,6 +110,7 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
 
 PairSPHFluidLJ::~PairSPHFluidLJ()
 {
+  memory->destroy(slot);
   memory->destroy(pres);
   memory->destroy(pk);
   memory->destroy(acc);
@@ -146,18 +150,67 @@ PairSPHFluidLJ::~PairSPHFluidLJ()
 void PairSPHFluidLJ::grow(int n)
 {
   nmax = n;
+  memory->destroy(slot);
+  memory->destroy(xsph);
+  memory->create(slot, nmax, "sph/fluid-lj:slot");
+  if (xsph_eps > 0.0) memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");    // else never read
+}
+
+// the compact arrays for n members (an eighth more, so that a few more at the next build fit);
+// nothing in them outlives a force call
+void PairSPHFluidLJ::grow_members(int n)
+{
+  nwmax = n + n / 8 + 16;
   memory->destroy(pres);
   memory->destroy(pk);
   memory->destroy(acc);
-  memory->destroy(xsph);
   memory->destroy(wsum);
   memory->destroy(wvel);
-  memory->create(pres, nmax, "sph/fluid-lj:pres");
-  memory->create(pk, nmax, "sph/fluid-lj:pk");
-  memory->create(acc, nmax, "sph/fluid-lj:acc");
-  if (xsph_eps > 0.0) memory->create(xsph, nmax, 3, "sph/fluid-lj:xsph");    // else never read
-  memory->create(wsum, nmax, 6, "sph/fluid-lj:wsum");
-  memory->create(wvel, nmax, 3, "sph/fluid-lj:wvel");
+  memory->create(pres, nwmax, "sph/fluid-lj:pres");
+  memory->create(pk, nwmax, "sph/fluid-lj:pk");
+  memory->create(acc, nwmax, "sph/fluid-lj:acc");
+  memory->create(wsum, nwmax, 6, "sph/fluid-lj:wsum");
+  memory->create(wvel, nwmax, 3, "sph/fluid-lj:wvel");
+}
+
+/* ----------------------------------------------------------------------
+   the members: every atom of a pair of the neighbour list (the list holds the pairs of type pairs
+   with pair coefficients of this style), agreed between the ranks (an owner is a member when
+   one of its ghost images is, and then every image is), so that the reverse-communicated sums
+   and the forward-communicated wall state land on members. Called after every neighbour build
+   (ago 0, also in setup_minimal, which rerun calls per snapshot and which resets ncalls).
+------------------------------------------------------------------------- */
+
+void PairSPHFluidLJ::build_members()
+{
+  member_build = neighbor->ncalls;
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > nmax || (xsph_eps > 0.0 && !xsph)) grow(MAX(atom->nmax, nmax));
+  for (int i = 0; i < nall; i++) slot[i] = 0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    if (jnum > 0) slot[i] = 1;
+    for (int jj = 0; jj < jnum; jj++) slot[jlist[jj] & NEIGHMASK] = 1;
+  }
+  commflag = COMM_MEMBER;
+  comm->reverse_comm(this, 1);
+  comm->forward_comm(this, 1);
+  members.clear();
+  for (int i = 0; i < nall; i++) {
+    if (slot[i]) {
+      slot[i] = (int) members.size();
+      members.push_back(i);
+    } else
+      slot[i] = -1;
+  }
+  nw = (int) members.size();
+  if (nw > nwmax) grow_members(nw);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -168,19 +221,22 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
 
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  if (nall > nmax || (xsph_eps > 0.0 && !xsph)) grow(MAX(atom->nmax, nmax));
+  if (neighbor->ago == 0 || member_build != neighbor->ncalls) build_members();
 
-  // pressure once per particle (local and ghost: ghost rho arrives with atom_style sph comm)
+  // pressure once per member (local and ghost: ghost rho arrives with atom_style sph comm)
   const double *rho = atom->rho;
   const double *mass = atom->mass;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
   double **vv = atom->vest;
-  int nwall = 0;
-  for (int i = 0; i < nall; i++) {
+  int nwall = 0;    // solids anywhere, members or not (wall_state gives every wall its density)
+  for (int i = 0; i < nall; i++)
+    if (role_of(phase[i]) == SOLID_R) nwall++;
+  for (int k = 0; k < nw; k++) {
+    const int i = members[k];
     const int t = type[i];
-    PairAtom &a = pk[i];
+    PairAtom &a = pk[k];
     a.m = rmass ? rmass[i] : mass[t];
     a.v[0] = vv[i][0];
     a.v[1] = vv[i][1];
@@ -189,19 +245,18 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
     a.role = role_of(phase[i]);
     if (a.role != WATER_R) {
       // solids: state from the water around them (wall_state); safe values otherwise
-      if (a.role == SOLID_R) nwall++;
-      pres[i] = 0.0;
+      pres[k] = 0.0;
       a.rho = typeset[t] ? rho0[t] : 1.0;
       a.irho = 1.0 / a.rho;
       a.prho2 = 0.0;
       a.hrho = 0.0;
       continue;
     }
-    pk[i].rho = rho[i];
-    pk[i].irho = 1.0 / rho[i];
-    pres[i] = tait_pressure(rho[i], rho0[t], B[t]);
-    pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
-    pk[i].hrho = tait_hydrostatic_slope(rho[i], rho0[t], B[t], pres[i]);
+    a.rho = rho[i];
+    a.irho = 1.0 / rho[i];
+    pres[k] = tait_pressure(rho[i], rho0[t], B[t]);
+    a.prho2 = pres[k] * a.irho * a.irho;
+    a.hrho = tait_hydrostatic_slope(rho[i], rho0[t], B[t], pres[k]);
   }
 
   // wall pressure, density and no-slip velocity extrapolated from the fluid (Adami et al. 2012)
@@ -289,8 +344,8 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
 
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) wsum[i][k] = 0.0;
+  for (int s = 0; s < nw; s++)
+    for (int k = 0; k < 6; k++) wsum[s][k] = 0.0;
 
   // solid-fluid pairs of the neighbour list, collected once per list build (ago is 0 right after
   // any Neighbor::build(), also in setup_minimal, which rerun calls per snapshot and which resets
@@ -327,7 +382,8 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   for (int n = 0; n < npair; n++) {
     const int w = wp[2 * n];
     const int f = wp[2 * n + 1];
-    if (pk[w].role != SOLID_R || pk[f].role != WATER_R) continue;
+    const int sw = slot[w], sf = slot[f];    // both members: the pair is in the list
+    if (pk[sw].role != SOLID_R || pk[sf].role != WATER_R) continue;
     const double dx = x[w][0] - x[f][0];
     const double dy = x[w][1] - x[f][1];
     const double dz = x[w][2] - x[f][2];
@@ -336,7 +392,7 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
     if (rsq >= cutsq[wt][ft]) continue;
     double ww, dw;
     shape_q<KERNEL>(sqrt(rsq * ihsq[wt][ft]), ww, dw);
-    shepard_add(wsum[w], ww, pres[f], rho[f], g[0] * dx + g[1] * dy + g[2] * dz, v[f]);
+    shepard_add(wsum[sw], ww, pres[sf], rho[f], g[0] * dx + g[1] * dy + g[2] * dz, v[f]);
   }
 
   if (newton_pair) {
@@ -346,26 +402,33 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
 
   // state of local solids; the kernel normalisation cancels in the Shepard ratios
   for (int i = 0; i < nlocal; i++) {
-    if (pk[i].role != SOLID_R) {
-      wvel[i][0] = wvel[i][1] = wvel[i][2] = 0.0;    // sent with the solids' state
+    const int s = slot[i];
+    if (s < 0) {
+      // no water in reach: empty sums, so the type's rho0 (solid_state), kept for output
+      if (phase[i] == BOUNDARY && role_of(phase[i]) == SOLID_R) rho[i] = rho0[type[i]];
+      continue;
+    }
+    if (pk[s].role != SOLID_R) {
+      wvel[s][0] = wvel[s][1] = wvel[s][2] = 0.0;    // sent with the solids' state
       continue;
     }
     const int t = type[i];
-    pres[i] = solid_state(wsum[i], v[i], rho0[t], B[t], pk[i].rho, wvel[i]);
-    if (phase[i] == BOUNDARY) rho[i] = pk[i].rho;    // for output; walls are not integrated
+    pres[s] = solid_state(wsum[s], v[i], rho0[t], B[t], pk[s].rho, wvel[s]);
+    if (phase[i] == BOUNDARY) rho[i] = pk[s].rho;    // for output; walls are not integrated
   }
   commflag = COMM_WALLSTATE;
   comm->forward_comm(this, 5);
 
   // volume V0 = m / rho_ref: walls the type's rho0, rock its own reference density d_rho0
-  for (int i = 0; i < nall; i++) {
-    if (pk[i].role != SOLID_R) continue;
+  for (int s = 0; s < nw; s++) {
+    if (pk[s].role != SOLID_R) continue;
+    const int i = members[s];
     const int t = type[i];
     const double rref = (phase[i] != BOUNDARY && rhoref && rhoref[i] > 0.0) ? rhoref[i] : rho0[t];
-    pk[i].irho = 1.0 / pk[i].rho;
-    pk[i].prho2 = pres[i] * pk[i].irho * pk[i].irho;
-    pk[i].hrho = 0.0;
-    pk[i].m = solid_mass(pk[i].m, pk[i].rho, rref);
+    pk[s].irho = 1.0 / pk[s].rho;
+    pk[s].prho2 = pres[s] * pk[s].irho * pk[s].irho;
+    pk[s].hrho = 0.0;
+    pk[s].m = solid_mass(pk[s].m, pk[s].rho, rref);
   }
 }
 
@@ -402,6 +465,7 @@ template <int UNI> static inline double pick(double u, const double *row, int jt
 
 struct PairSPHFluidLJ::Loop {
   const dbl3 *x, *v;
+  const int *slot;
   const PairAtom *pk;
   PairAcc *acc;
   double **wvel, **xsph, **r0sq, **chi;
@@ -415,6 +479,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   Loop L;
   L.x = (dbl3 *) atom->x[0];
   L.v = (dbl3 *) atom->vest[0];
+  L.slot = this->slot;
   L.pk = this->pk;
   L.acc = this->acc;
   L.wvel = this->wvel;
@@ -432,6 +497,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   L.gz = (DELTA == 2 && DIM == 3) ? gptr[2] : 0.0;
   const dbl3 *_noalias const x = L.x;
   const dbl3 *_noalias const v = L.v;
+  const int *_noalias const slot = L.slot;
   const PairAtom *_noalias const pk = L.pk;
   PairAcc *_noalias const acc = L.acc;
 
@@ -441,7 +507,7 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
                           avb[tu][tu],   musum[tu][tu], dfac[tu][tu], wfac[tu][tu]};
   const int nlocal = L.nlocal;
   const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) acc[i].f[0] = acc[i].f[1] = acc[i].f[2] = acc[i].drho = 0.0;
+  for (int s = 0; s < nw; s++) acc[s].f[0] = acc[s].f[1] = acc[s].f[2] = acc[s].drho = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -450,18 +516,20 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int si = slot[i];
+    if (si < 0) continue;    // no pair in the list
     WaterI I;
-    I.role = pk[i].role;
+    I.role = pk[si].role;
     if (I.role == SKIP_R) continue;
-    I.type = pk[i].type;
+    I.type = pk[si].type;
     I.x = x[i].x, I.y = x[i].y, I.z = (DIM == 3) ? x[i].z : 0.0;
     I.vx = v[i].x, I.vy = v[i].y, I.vz = (DIM == 3) ? v[i].z : 0.0;
-    I.m = pk[i].m;
-    I.rho = pk[i].rho;
-    I.irho = pk[i].irho;
-    I.prho2 = pk[i].prho2;
-    I.vl = (I.role == SOLID_R) ? L.wvel[i] : &v[i].x;
-    I.hrho = pk[i].hrho;
+    I.m = pk[si].m;
+    I.rho = pk[si].rho;
+    I.irho = pk[si].irho;
+    I.prho2 = pk[si].prho2;
+    I.vl = (I.role == SOLID_R) ? L.wvel[si] : &v[i].x;
+    I.hrho = pk[si].hrho;
     I.fx = I.fy = I.fz = I.drho = 0.0;
     I.xsx = I.xsy = I.xsz = 0.0;
     const int it = I.type;
@@ -476,17 +544,18 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
       const double d[3] = {I.x - x[j].x, I.y - x[j].y, (DIM == 3) ? I.z - x[j].z : 0.0};
       const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       if (UNI && rsq >= u.cutsq) continue;
-      const PairAtom &aj = pk[j];
+      const int sj = slot[j];    // a member: the pair is in the list
+      const PairAtom &aj = pk[sj];
       const int rj = aj.role;
       if (rj == SKIP_R) continue;
       if (I.role != WATER_R && rj != WATER_R) continue;    // solid-solid: other pair styles
       if (!UNI && rsq >= row.cutsq[aj.type]) continue;
       if (I.role == REPEL_R || rj == REPEL_R)
-        repel_pair<DIM>(L, I, i, j, d, rsq);
+        repel_pair<DIM>(L, I, i, j, sj, d, rsq);
       else
-        sph_pair<KERNEL, DELTA, UNI, DIM>(L, I, i, j, d, rsq, u, row);
+        sph_pair<KERNEL, DELTA, UNI, DIM>(L, I, i, j, sj, d, rsq, u, row);
     }
-    PairAcc &ci = acc[i];
+    PairAcc &ci = acc[si];
     ci.f[0] += I.m * I.fx;
     ci.f[1] += I.m * I.fy;
     if (DIM == 3) ci.f[2] += I.m * I.fz;
@@ -501,11 +570,13 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
   dbl3 *_noalias const f = (dbl3 *) atom->f[0];
   double *drho = atom->drho;
   const int nsum = L.newton_pair ? nall : nlocal;
-  for (int i = 0; i < nsum; i++) {
-    f[i].x += acc[i].f[0];
-    f[i].y += acc[i].f[1];
-    f[i].z += acc[i].f[2];
-    drho[i] += acc[i].drho;
+  for (int s = 0; s < nw; s++) {
+    const int i = members[s];
+    if (i >= nsum) break;    // members are in atom order
+    f[i].x += acc[s].f[0];
+    f[i].y += acc[s].f[1];
+    f[i].z += acc[s].f[2];
+    drho[i] += acc[s].drho;
   }
 }
 
@@ -516,19 +587,19 @@ template <int KERNEL, int DELTA, int UNI, int DIM> void PairSPHFluidLJ::eval()
 ------------------------------------------------------------------------- */
 
 template <int DIM>
-inline void PairSPHFluidLJ::repel_pair(const Loop &L, WaterI &I, int i, int j, const double *d,
-                                       double rsq)
+inline void PairSPHFluidLJ::repel_pair(const Loop &L, WaterI &I, int i, int j, int sj,
+                                       const double *d, double rsq)
 {
-  const int it = I.type, jt = L.pk[j].type;
+  const int it = I.type, jt = L.pk[sj].type;
   const double r0sq_dp = L.r0sq[it][jt] * L.dpr2;
   if (!(rsq < r0sq_dp && rsq > 0.0)) return;
   const double fw =
-      eq18_repulsion(r0sq_dp, rsq, ((I.role == WATER_R) ? I.m : L.pk[j].m) * L.chi[it][jt]);
+      eq18_repulsion(r0sq_dp, rsq, ((I.role == WATER_R) ? I.m : L.pk[sj].m) * L.chi[it][jt]);
   I.fx += fw * d[0] / I.m;    // the loop multiplies fx by m_i
   I.fy += fw * d[1] / I.m;
   I.fz += fw * d[2] / I.m;
   if (L.newton_pair || j < L.nlocal) {
-    PairAcc &cj = L.acc[j];
+    PairAcc &cj = L.acc[sj];
     cj.f[0] -= fw * d[0];
     cj.f[1] -= fw * d[1];
     if (DIM == 3) cj.f[2] -= fw * d[2];
@@ -543,10 +614,11 @@ inline void PairSPHFluidLJ::repel_pair(const Loop &L, WaterI &I, int i, int j, c
 ------------------------------------------------------------------------- */
 
 template <int KERNEL, int DELTA, int UNI, int DIM>
-inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, const double *d,
-                                     double rsq, const UniformConst &u, const TypeRow &row)
+inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, int sj,
+                                     const double *d, double rsq, const UniformConst &u,
+                                     const TypeRow &row)
 {
-  const PairAtom &aj = L.pk[j];
+  const PairAtom &aj = L.pk[sj];
   const int rj = aj.role, jtype = aj.type;
   double w, dwq;
   shape_in<KERNEL>(sqrt(rsq * pick<UNI>(u.ihsq, row.ihsq, jtype)), w, dwq);
@@ -571,7 +643,7 @@ inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, con
   double lv[3] = {dvx, dvy, dvz};
   double fr = fc;
   double frw;
-  if ((I.role == SOLID_R || rj == SOLID_R) && wall_terms<DIM>(L, I, j, rsq, lv, frw)) fr += frw;
+  if ((I.role == SOLID_R || rj == SOLID_R) && wall_terms<DIM>(L, I, sj, rsq, lv, frw)) fr += frw;
   const double fx = fr * d[0] + fl * lv[0];
   const double fy = fr * d[1] + fl * lv[1];
   const double fz = fr * d[2] + fl * lv[2];
@@ -614,7 +686,7 @@ inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, con
   }
 
   if (L.newton_pair || j < L.nlocal) {
-    PairAcc &cj = L.acc[j];
+    PairAcc &cj = L.acc[sj];
     cj.f[0] -= mimj * fx;
     cj.f[1] -= mimj * fy;
     if (DIM == 3) cj.f[2] -= mimj * fz;
@@ -633,12 +705,12 @@ inline void PairSPHFluidLJ::sph_pair(const Loop &L, WaterI &I, int i, int j, con
 ------------------------------------------------------------------------- */
 
 template <int DIM>
-inline bool PairSPHFluidLJ::wall_terms(const Loop &L, const WaterI &I, int j, double rsq,
+inline bool PairSPHFluidLJ::wall_terms(const Loop &L, const WaterI &I, int sj, double rsq,
                                        double *lv, double &frw)
 {
-  const PairAtom &aj = L.pk[j];
+  const PairAtom &aj = L.pk[sj];
   if (L.noslip) {
-    const double *vlj = (aj.role == SOLID_R) ? L.wvel[j] : aj.v;
+    const double *vlj = (aj.role == SOLID_R) ? L.wvel[sj] : aj.v;
     lv[0] = I.vl[0] - vlj[0];
     lv[1] = I.vl[1] - vlj[1];
     lv[2] = (DIM == 3) ? I.vl[2] - vlj[2] : 0.0;
@@ -1292,13 +1364,21 @@ int PairSPHFluidLJ::pack_forward_comm(int n, int *list, double *buf, int /*pbc_f
                                       int * /*pbc*/)
 {
   int m = 0;
+  if (commflag == COMM_MEMBER) {
+    for (int i = 0; i < n; i++) buf[m++] = slot[list[i]];
+    return m;
+  }
   for (int i = 0; i < n; i++) {
-    const int j = list[i];
-    buf[m++] = pres[j];
-    buf[m++] = pk[j].rho;
-    buf[m++] = wvel[j][0];
-    buf[m++] = wvel[j][1];
-    buf[m++] = wvel[j][2];
+    const int s = slot[list[i]];
+    if (s < 0) {    // not a member here, nor then any image of it
+      for (int k = 0; k < 5; k++) buf[m++] = 0.0;
+      continue;
+    }
+    buf[m++] = pres[s];
+    buf[m++] = pk[s].rho;
+    buf[m++] = wvel[s][0];
+    buf[m++] = wvel[s][1];
+    buf[m++] = wvel[s][2];
   }
   return m;
 }
@@ -1307,12 +1387,21 @@ void PairSPHFluidLJ::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   const int last = first + n;
+  if (commflag == COMM_MEMBER) {
+    for (int i = first; i < last; i++) slot[i] = (buf[m++] != 0.0);
+    return;
+  }
   for (int i = first; i < last; i++) {
-    pres[i] = buf[m++];
-    pk[i].rho = buf[m++];
-    wvel[i][0] = buf[m++];
-    wvel[i][1] = buf[m++];
-    wvel[i][2] = buf[m++];
+    const int s = slot[i];
+    if (s < 0) {
+      m += 5;
+      continue;
+    }
+    pres[s] = buf[m++];
+    pk[s].rho = buf[m++];
+    wvel[s][0] = buf[m++];
+    wvel[s][1] = buf[m++];
+    wvel[s][2] = buf[m++];
   }
 }
 
@@ -1320,8 +1409,17 @@ int PairSPHFluidLJ::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   const int last = first + n;
-  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : (commflag == COMM_WALLSUM) ? 6 : 3;
-  double **a = (commflag == COMM_WALLCHECK) ? wcheck : (commflag == COMM_WALLSUM) ? wsum : xsph;
+  if (commflag == COMM_MEMBER) {
+    for (int i = first; i < last; i++) buf[m++] = slot[i];
+    return m;
+  }
+  if (commflag == COMM_WALLSUM) {    // by slot: a ghost that is no member here has no sums
+    for (int i = first; i < last; i++)
+      for (int k = 0; k < 6; k++) buf[m++] = (slot[i] < 0) ? 0.0 : wsum[slot[i]][k];
+    return m;
+  }
+  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : 3;
+  double **a = (commflag == COMM_WALLCHECK) ? wcheck : xsph;
   for (int i = first; i < last; i++)
     for (int k = 0; k < ncol; k++) buf[m++] = a[i][k];
   return m;
@@ -1330,8 +1428,24 @@ int PairSPHFluidLJ::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
-  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : (commflag == COMM_WALLSUM) ? 6 : 3;
-  double **a = (commflag == COMM_WALLCHECK) ? wcheck : (commflag == COMM_WALLSUM) ? wsum : xsph;
+  if (commflag == COMM_MEMBER) {
+    for (int i = 0; i < n; i++)
+      if (buf[m++] != 0.0) slot[list[i]] = 1;
+    return;
+  }
+  if (commflag == COMM_WALLSUM) {    // an owner is a member when any image of it is
+    for (int i = 0; i < n; i++) {
+      const int s = slot[list[i]];
+      if (s < 0) {
+        m += 6;
+        continue;
+      }
+      for (int k = 0; k < 6; k++) wsum[s][k] += buf[m++];
+    }
+    return;
+  }
+  const int ncol = (commflag == COMM_WALLCHECK) ? 8 : 3;
+  double **a = (commflag == COMM_WALLCHECK) ? wcheck : xsph;
   for (int i = 0; i < n; i++) {
     const int j = list[i];
     for (int k = 0; k < ncol; k++) a[j][k] += buf[m++];
@@ -1342,7 +1456,7 @@ void PairSPHFluidLJ::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairSPHFluidLJ::memory_usage()
 {
-  return (double) nmax *
-      (sizeof(PairAtom) + sizeof(PairAcc) + (xsph ? 13.0 : 10.0) * sizeof(double)) +
-      (double) wpairs.capacity() * sizeof(int);
+  return (double) nmax * (sizeof(int) + (xsph ? 3.0 : 0.0) * sizeof(double)) +
+      (double) nwmax * (sizeof(PairAtom) + sizeof(PairAcc) + 10.0 * sizeof(double)) +
+      (double) (wpairs.capacity() + members.capacity()) * sizeof(int);
 }

@@ -76,8 +76,16 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   int phase_index;          // index of i_phase in atom->ivector
   int setup_checked = 0;    // setup()'s checks done
   int rho0_index;    // index of d_rho0 in atom->dvector (-1: none; solids then use the type's rho0)
-  int nmax;
-  double *pres;    // pressure of local and ghost atoms
+  // The per-particle state of the pair loop is kept for the members only: the particles of a
+  // water pair of the neighbour list (the water and the solids beside it) on any rank, found at
+  // each neighbour build (build_members); slot[i] is atom i's index in the compact arrays below
+  // (-1: not a member), members[k] the atom of slot k
+  int nmax;     // atoms the atom-indexed arrays (slot, xsph) hold
+  int *slot;    // local and ghost atoms: their slot, or -1
+  std::vector<int> members;
+  int nw, nwmax;          // members now, and the slots the compact arrays hold
+  bigint member_build;    // neighbor->ncalls (reset every run) when the members were found
+  double *pres;           // pressure of the members
   // what the pair loop reads of atom j inside the cutoff, packed into one 80-byte record
   struct PairAtom {
     double m;        // mass in the pair terms (walls: rho_w V0, fixed volume V0 = m/rho0)
@@ -88,14 +96,15 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
     double hrho;     // -rho0 d rho / d P = -rho0 rho / (7 (B + P)) (Tait), for the hydrostatic part
     int type, role;    // role: WATER_R, SOLID_R (pressure-coupled), REPEL_R (Eq. 18 only), SKIP_R
   };
-  PairAtom *pk;    // local and ghost atoms
+  PairAtom *pk;    // members
   struct PairAcc {
     double f[3], drho;
   };
   PairAcc *acc;     // force and drho/dt accumulated by the loop, added to atom->f, drho after
-  double **xsph;    // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab
-  double **wsum;    // wall sums: W, P W, rho (g . r_wf) W, v W (x3)
+  double **xsph;    // XSPH correction sum_b m_b / rho_ab (v_b - v_a) W_ab (by atom, xsph > 0)
+  double **wsum;    // wall sums: W, P W, rho (g . r_wf) W, v W (x3) (members)
   double **wvel;    // wall velocity for the laminar viscosity (no-slip: -Shepard fluid velocity)
+                    // (members)
   double **wcheck = nullptr;    // setup()'s wall check: S, G (3), D (3), S_w
   int commflag;                 // which arrays the pack/unpack comm functions move
   int uniform_type;    // >0: every set type pair has the constants of (t,t); 0: not; -1: unknown
@@ -111,17 +120,19 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   struct Loop;
   template <int KERNEL, int DELTA, int UNI, int DIM> void eval();
   template <int DIM>
-  void repel_pair(const Loop &, WaterI &, int i, int j, const double *d, double rsq);
+  void repel_pair(const Loop &, WaterI &, int i, int j, int sj, const double *d, double rsq);
   template <int KERNEL, int DELTA, int UNI, int DIM>
-  void sph_pair(const Loop &, WaterI &, int i, int j, const double *d, double rsq,
+  void sph_pair(const Loop &, WaterI &, int i, int j, int sj, const double *d, double rsq,
                 const UniformConst &, const TypeRow &);
   template <int DIM>
-  bool wall_terms(const Loop &, const WaterI &, int j, double rsq, double *lv, double &frw);
+  bool wall_terms(const Loop &, const WaterI &, int sj, double rsq, double *lv, double &frw);
   void find_uniform();
   void wall_check();
   int role_of(int phase) const;
   template <int KERNEL> void wall_state(const double *);
   void grow(int);
+  void grow_members(int);
+  void build_members();
   void allocate();
   void set_type_property(int, double, double, double);
 };
