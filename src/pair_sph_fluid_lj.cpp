@@ -99,7 +99,6 @@ PairSPHFluidLJ::PairSPHFluidLJ(LAMMPS *lmp) : Pair(lmp)
   acc = nullptr;
   xsph = wsum = wvel = nullptr;
   commflag = COMM_XSPH;
-  wall_list_build = -1;
   uniform_type = -1;
   dt_limit = {0.0, 0.0, ""};
   comm_forward = 5;
@@ -191,12 +190,30 @@ void PairSPHFluidLJ::build_members()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // and the solid-fluid pairs for the wall sums: all non-water/water pairs are kept and the roles
+  // checked at use, because fracture turns IPs into DPs between builds (fix cdsph/eps changes
+  // phases only with a rebuild)
+  const int *phase = atom->ivector[phase_index];
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  wpairs.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    const int pi = phase[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     if (jnum > 0) slot[i] = 1;
-    for (int jj = 0; jj < jnum; jj++) slot[jlist[jj] & NEIGHMASK] = 1;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int pj = phase[j];
+      slot[j] = 1;
+      if (pi != WATER && pj == WATER) {
+        wpairs.push_back(i);
+        wpairs.push_back(j);
+      } else if (pi == WATER && pj != WATER && (newton_pair || j < nlocal)) {
+        wpairs.push_back(j);
+        wpairs.push_back(i);
+      }
+    }
   }
   commflag = COMM_MEMBER;
   comm->reverse_comm(this, 1);
@@ -341,41 +358,10 @@ template <int KERNEL> void PairSPHFluidLJ::wall_state(const double *g)
   const int *phase = atom->ivector[phase_index];
   const double *rhoref = (rho0_index >= 0) ? atom->dvector[rho0_index] : nullptr;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
 
   for (int s = 0; s < nw; s++)
     for (int k = 0; k < 6; k++) wsum[s][k] = 0.0;
-
-  // solid-fluid pairs of the neighbour list, collected once per list build (ago is 0 right after
-  // any Neighbor::build(), also in setup_minimal, which rerun calls per snapshot and which resets
-  // ncalls); all non-water/water pairs are kept and the roles checked at use, because fracture
-  // turns IPs into DPs between builds (fix cdsph/eps changes phases only with a rebuild)
-  if (neighbor->ago == 0 || wall_list_build != neighbor->ncalls) {
-    wall_list_build = neighbor->ncalls;
-    wpairs.clear();
-    const int inum = list->inum;
-    const int *ilist = list->ilist;
-    const int *numneigh = list->numneigh;
-    int **firstneigh = list->firstneigh;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const int pi = phase[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const int pj = phase[j];
-        if (pi != WATER && pj == WATER) {
-          wpairs.push_back(i);
-          wpairs.push_back(j);
-        } else if (pi == WATER && pj != WATER && (newton_pair || j < nlocal)) {
-          wpairs.push_back(j);
-          wpairs.push_back(i);
-        }
-      }
-    }
-  }
 
   const int npair = (int) wpairs.size() / 2;
   const int *wp = wpairs.data();
@@ -984,8 +970,8 @@ void PairSPHFluidLJ::init_style()
   phase_index = find_custom_or_die(atom, error, "phase", 1, "Pair style sph/fluid-lj", 1);
   // rock's own reference density for its volume in the coupling terms (optional; needs ghosts)
   rho0_index = find_custom_optional(atom, "rho0", 0, 0, 1);
-  uniform_type = -1;       // decided at the first compute, after init_one
-  wall_list_build = -1;    // Neighbor::init() restarts its build count at every run
+  uniform_type = -1;    // decided at the first compute, after init_one
+  member_build = -1;    // Neighbor::init() restarts its build count at every run
   if (!force->newton_pair && comm->me == 0)
     error->warning(FLERR, "Pair style sph/fluid-lj is faster with newton_pair on");
   neighbor->add_request(this);

@@ -108,8 +108,7 @@ class PairSPHFluidLJ : public Pair, public CDSPH::PhysicsStyle {
   double **wcheck = nullptr;    // setup()'s wall check: S, G (3), D (3), S_w
   int commflag;                 // which arrays the pack/unpack comm functions move
   int uniform_type;    // >0: every set type pair has the constants of (t,t); 0: not; -1: unknown
-  bigint wall_list_build;     // neighbor->ncalls (reset every run) when wpairs was collected
-  std::vector<int> wpairs;    // (wall, fluid) index pairs of the current neighbour list
+  std::vector<int> wpairs;    // (wall, fluid) atom pairs of the list (build_members)
 
   CDSPH::TimestepLimit dt_limit;
 
