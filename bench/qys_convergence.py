@@ -30,7 +30,9 @@ The measures, fixed before the runs (docs/speed_accuracy.md, "QYS convergence"):
 Prints the table and the checks; asserts nothing (a benchmark, not a test). --moved-profile also
 prints, per finished run, the rock area that moved more than 0.02, 0.05, 0.1, 0.2, 0.5, 1 and 2 m
 between the first and the last frame (a diagnostic of how sharply the collapsed area's 0.1 m
-threshold separates moved from resting rock, added 2026-12-22: not a measure of the protocol).
+threshold separates moved from resting rock, added 2026-12-22: not a measure of the protocol),
+and how much of the collapsed area is still intact (IP, with its mean damage) or DP (added
+2026-12-25).
 --crack-profile prints, per finished run, the fraction of the rock that has cracked at the end in
 the fine windows and in bands of distance beyond them (the largest of the four distances to a
 window's faces, the windows' boxes read from the run's log), a diagnostic of where the rock
@@ -92,6 +94,20 @@ def moved_profile(dump: Path) -> list[float]:
     disp = np.hypot(f1["x"] - x0, f1["y"] - y0)
     area = f1["mass"] / RHO_ROCK
     return [float(area[rock & (disp > t)].sum()) for t in PROFILE]
+
+
+def moved_phases(dump: Path) -> tuple[float, float, float]:
+    """Of the rock that moved more than D_SLIDE between the first and the last frame (the
+    collapsed area): the area still intact (IP, i_phase 1), the area of DPs (2), and the moved
+    IPs' area-weighted mean damage (NaN without any)."""
+    frames = io.read_dump(dump)
+    f0, f1 = frames[0], frames[-1]
+    x0, y0 = start_positions(f0, f1)
+    moved = (np.hypot(f1["x"] - x0, f1["y"] - y0) > D_SLIDE) & ~np.isnan(x0)
+    area = f1["mass"] / RHO_ROCK
+    ip, dp = moved & (f1["i_phase"] == 1), moved & (f1["i_phase"] == 2)
+    dmg = float(np.average(f1["damage"][ip], weights=area[ip])) if ip.any() else float("nan")
+    return float(area[ip].sum()), float(area[dp].sum()), dmg
 
 
 CRACK_BANDS = ((0, 2), (2, 4), (4, 6), (6, 9), (9, 13), (13, 20))    # m beyond the windows
@@ -281,8 +297,11 @@ def main():
         for row in rows:
             if row in got and "recorded" not in got[row]:
                 prof = moved_profile(Path(f"{out_of(*row)}.dump"))
+                ip, dp, dmg = moved_phases(Path(f"{out_of(*row)}.dump"))
                 print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: "
-                      + " ".join(f"{v:.0f}" for v in prof))
+                      + " ".join(f"{v:.0f}" for v in prof)
+                      + f"; of the collapsed area IP {ip:.1f}, DP {dp:.1f} (the moved IPs' mean "
+                      f"damage {dmg:.2f})")
     if a.crack_profile:
         print("\ncracked fraction of the rock at the end: in the windows, then by distance beyond "
               "them (particles):")
