@@ -85,29 +85,22 @@ def start_positions(f0, f1) -> tuple[np.ndarray, np.ndarray]:
             np.array([pos0.get(i, (np.nan, np.nan))[1] for i in ids]))
 
 
-def moved_profile(dump: Path) -> list[float]:
-    """Rock area (m^2) that moved more than each of PROFILE between the first and last frame."""
+def moved_profile(dump: Path) -> tuple[list[float], tuple[float, float, float]]:
+    """Rock area (m^2) that moved more than each of PROFILE between the first and last frame,
+    and of the rock that moved more than D_SLIDE (the collapsed area): the area still intact (IP,
+    i_phase 1), the area of DPs (2), and the moved IPs' area-weighted mean damage (NaN without
+    any)."""
     frames = io.read_dump(dump)
     f0, f1 = frames[0], frames[-1]
     x0, y0 = start_positions(f0, f1)
     rock = ((f1["i_phase"] == 1) | (f1["i_phase"] == 2)) & ~np.isnan(x0)
     disp = np.hypot(f1["x"] - x0, f1["y"] - y0)
     area = f1["mass"] / RHO_ROCK
-    return [float(area[rock & (disp > t)].sum()) for t in PROFILE]
-
-
-def moved_phases(dump: Path) -> tuple[float, float, float]:
-    """Of the rock that moved more than D_SLIDE between the first and the last frame (the
-    collapsed area): the area still intact (IP, i_phase 1), the area of DPs (2), and the moved
-    IPs' area-weighted mean damage (NaN without any)."""
-    frames = io.read_dump(dump)
-    f0, f1 = frames[0], frames[-1]
-    x0, y0 = start_positions(f0, f1)
-    moved = (np.hypot(f1["x"] - x0, f1["y"] - y0) > D_SLIDE) & ~np.isnan(x0)
-    area = f1["mass"] / RHO_ROCK
+    prof = [float(area[rock & (disp > t)].sum()) for t in PROFILE]
+    moved = rock & (disp > D_SLIDE)
     ip, dp = moved & (f1["i_phase"] == 1), moved & (f1["i_phase"] == 2)
     dmg = float(np.average(f1["damage"][ip], weights=area[ip])) if ip.any() else float("nan")
-    return float(area[ip].sum()), float(area[dp].sum()), dmg
+    return prof, (float(area[ip].sum()), float(area[dp].sum()), dmg)
 
 
 CRACK_BANDS = ((0, 2), (2, 4), (4, 6), (6, 9), (9, 13), (13, 20))    # m beyond the windows
@@ -296,8 +289,7 @@ def main():
         print("\nrock area (m^2) moved more than " + ", ".join(f"{t:g}" for t in PROFILE) + " m:")
         for row in rows:
             if row in got and "recorded" not in got[row]:
-                prof = moved_profile(Path(f"{out_of(*row)}.dump"))
-                ip, dp, dmg = moved_phases(Path(f"{out_of(*row)}.dump"))
+                prof, (ip, dp, dmg) = moved_profile(Path(f"{out_of(*row)}.dump"))
                 print(f"- {row[0]} {row[3]:g} / {row[1]:g} seed {row[2]}: "
                       + " ".join(f"{v:.0f}" for v in prof)
                       + f"; of the collapsed area IP {ip:.1f}, DP {dp:.1f} (the moved IPs' mean "

@@ -247,9 +247,10 @@ void PairSPHFluidLJ::compute(int eflag, int vflag)
   const int *type = atom->type;
   const int *phase = atom->ivector[phase_index];
   double **vv = atom->vest;
-  int nwall = 0;    // solids anywhere, members or not (wall_state gives every wall its density)
-  for (int i = 0; i < nall; i++)
-    if (role_of(phase[i]) == SOLID_R) nwall++;
+  // any solid here, member or not (wall_state gives every wall its density): the first will do
+  int nwall = 0;
+  for (int i = 0; i < nall && !nwall; i++)
+    if (role_of(phase[i]) == SOLID_R) nwall = 1;
   for (int k = 0; k < nw; k++) {
     const int i = members[k];
     const int t = type[i];
